@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.18)
+project(hydrode VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-format-truncation)
+
+include(cmake/HydrodeDeps.cmake)
+
+# ---- the library ---------------------------------------------------------
+set(HD_SOURCES
+  plugin/error.c
+  plugin/sim.c
+  plugin/sim_step.c
+  plugin/added_mass.c
+  plugin/single_body.c
+  plugin/substates.c
+  plugin/cvode_integrator.c
+  plugin/channels.c
+  plugin/ode_world.c
+  plugin/scene.c
+  plugin/scene_yaml.c
+  plugin/model.c
+  plugin/output.c
+  bodies/spatial.c
+  bodies/composite.c
+  hydro/linear_hydro.c
+  plugin/builtin_forces.c
+)
+
+add_library(hydrode_objs OBJECT ${HD_SOURCES})
+target_include_directories(hydrode_objs PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(hydrode_objs PUBLIC hd::deps)
+
+add_library(hydrode SHARED $<TARGET_OBJECTS:hydrode_objs>)
+add_library(hydrode_static STATIC $<TARGET_OBJECTS:hydrode_objs>)
+foreach(t hydrode hydrode_static)
+  set_target_properties(${t} PROPERTIES OUTPUT_NAME hydrode)
+  target_include_directories(${t} PUBLIC ${CMAKE_SOURCE_DIR}/include)
+  target_link_libraries(${t} PUBLIC hd::deps)
+endforeach()
+set_target_properties(hydrode PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+
+# ---- the command-line tool -----------------------------------------------
+add_executable(hydrode_cli app/main.c app/cmd_run.c app/progress.c)
+set_target_properties(hydrode_cli PROPERTIES OUTPUT_NAME hydrode)
+target_include_directories(hydrode_cli PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(hydrode_cli PRIVATE hydrode_static)
+
+# ---- tests ---------------------------------------------------------------
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

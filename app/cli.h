@@ -1,0 +1,31 @@
+/* hydrode CLI — what the command line parsed into, and the subcommands.
+ * App-internal (not library API), hence the app_ prefix. */
+#ifndef HYDRODE_APP_CLI_H
+#define HYDRODE_APP_CLI_H
+
+#include <stddef.h>
+
+/* Exit codes of every subcommand. */
+enum {
+  APP_EXIT_OK = 0,       /* success */
+  APP_EXIT_INPUT = 1,    /* bad input: scene, arguments, file I/O */
+  APP_EXIT_NUMERIC = 2   /* numerical failure during the run */
+};
+
+typedef struct app_args {
+  const char *scene;          /* scene file path (argv storage) */
+  const char **sets;          /* "key.path=value" overrides, in command-line order */
+  int nset;
+  const char *outdir;         /* run: output directory, "." by default */
+  int csv;                    /* run: also write CSV */
+  int quiet;                  /* run: no progress bar */
+} app_args;
+
+/* Print "hydrode: SCENE: msg" on stderr, leaving out "SCENE: " when the
+ * message already names the scene file (loader messages do). */
+void app_report(const char *scene, const char *msg);
+
+/* `hydrode run`: returns an APP_EXIT_* code. */
+int app_run(const app_args *a);
+
+#endif

@@ -1,0 +1,114 @@
+/* `hydrode run`: load, simulate for the scene's duration, stream the rows. */
+#define _POSIX_C_SOURCE 200809L
+
+#include <hydrode/hydrode.h>
+
+#include "app/cli.h"
+#include "app/progress.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+/* The model is const, so --csv travels as one more override; it goes first
+ * so that an explicit --set outputs.formats=... on the command line wins. */
+static const char **with_csv(const app_args *a, int *n)
+{
+  const char **sets = malloc(((size_t)a->nset + 1) * sizeof *sets);
+  if (!sets)
+    return NULL;
+  int k = 0;
+  if (a->csv)
+    sets[k++] = "outputs.formats=[out,csv]";
+  for (int i = 0; i < a->nset; i++)
+    sets[k++] = a->sets[i];
+  *n = k;
+  return sets;
+}
+
+/* The small tolerance keeps duration = n*dt from gaining an extra step to
+ * floating-point noise in duration/dt. */
+static long step_total(const hd_model *m)
+{
+  if (!(m->dt > 0.0) || !(m->duration > 0.0))
+    return 0;
+  double n = ceil(m->duration / m->dt - 1e-9);
+  return n > 0.0 ? (long)n : 0;
+}
+
+static int simulate(const app_args *a, const hd_model *m, hd_sim *sim, hd_writer *w)
+{
+  long nstep = step_total(m);
+  app_progress bar;
+  app_progress_begin(&bar, !a->quiet && isatty(STDERR_FILENO), (double)nstep * m->dt);
+  double wall0 = app_wall_now();
+
+  if (hd_writer_write(w, sim) != 0) {
+    app_report(hd_writer_path(w), "write failed");
+    return APP_EXIT_INPUT;
+  }
+  for (long k = 0; k < nstep; k++) {
+    int rc = hd_sim_step(sim);
+    if (rc != 0) {
+      app_progress_end(&bar);
+      app_report(a->scene, hd_sim_last_error(sim)[0] ? hd_sim_last_error(sim)
+                                                     : hd_error_string(rc));
+      return rc == HD_ENUMERIC ? APP_EXIT_NUMERIC : APP_EXIT_INPUT;
+    }
+    if (hd_writer_write(w, sim) != 0) {
+      app_progress_end(&bar);
+      app_report(hd_writer_path(w), "write failed");
+      return APP_EXIT_INPUT;
+    }
+    app_progress_update(&bar, hd_sim_time(sim));
+  }
+  app_progress_end(&bar);
+
+  double wall = app_wall_now() - wall0;
+  double t = hd_sim_time(sim);
+  /* A run shorter than the clock's resolution would divide by zero. */
+  double rtf = t / (wall > 1e-9 ? wall : 1e-9);
+  fprintf(stderr, "simulated %.3f s in %.3f s wall: real-time factor %.1f\n", t, wall, rtf);
+  return APP_EXIT_OK;
+}
+
+int app_run(const app_args *a)
+{
+  char err[2048];
+  int nset = 0;
+  const char **sets = with_csv(a, &nset);
+  if (!sets) {
+    app_report(a->scene, "out of memory");
+    return APP_EXIT_INPUT;
+  }
+  hd_model *m = hd_model_load(a->scene, sets, nset, err, sizeof err);
+  free(sets);
+  if (!m) {
+    app_report(a->scene, err);
+    return APP_EXIT_INPUT;
+  }
+  hd_sim *sim = hd_sim_create(m, err, sizeof err);
+  if (!sim) {
+    app_report(a->scene, err);
+    hd_model_free(m);
+    return APP_EXIT_INPUT;
+  }
+  hd_writer *w = hd_writer_open(sim, a->outdir ? a->outdir : ".", err, sizeof err);
+  if (!w) {
+    app_report(a->scene, err);
+    hd_sim_destroy(sim);
+    hd_model_free(m);
+    return APP_EXIT_INPUT;
+  }
+
+  int code = simulate(a, m, sim, w);
+  /* Closing after a failure too: the rows already computed stay on disk. */
+  if (hd_writer_close(w) != 0 && code == APP_EXIT_OK) {
+    app_report(a->scene, "could not close the output files");
+    code = APP_EXIT_INPUT;
+  }
+  hd_sim_destroy(sim);
+  hd_model_free(m);
+  return code;
+}

@@ -1,0 +1,166 @@
+/* Joint trees, rigid clusters and composite mass properties (composite.h). */
+#include "bodies/composite.h"
+
+#include <hydrode/hd_error.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bodies/spatial.h"
+
+static int find_root(int *parent, int i) {
+  while (parent[i] != i) {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
+
+int hd_clusters_build(const hd_model *m, int fixed_only, hd_clusters *out) {
+  memset(out, 0, sizeof *out);
+  int n = m->nbody;
+  int *parent = malloc(sizeof(int) * (size_t)n);
+  int *grounded = calloc((size_t)n, sizeof(int));
+  out->cluster_of = malloc(sizeof(int) * (size_t)n);
+  if (!parent || !grounded || !out->cluster_of) goto nomem;
+  for (int i = 0; i < n; i++) parent[i] = i;
+  for (int j = 0; j < m->njoint; j++) {
+    const hd_joint_def *jd = &m->joint[j];
+    if (fixed_only && jd->type != HD_JOINT_FIXED) continue;
+    if (jd->body1 == HD_WORLD || jd->body2 == HD_WORLD) {
+      int b = jd->body1 == HD_WORLD ? jd->body2 : jd->body1;
+      if (b >= 0 && jd->type == HD_JOINT_FIXED) grounded[b] = 1;
+      continue;
+    }
+    int a = find_root(parent, jd->body1), b = find_root(parent, jd->body2);
+    if (a != b) parent[b] = a;
+  }
+  /* Number the clusters in order of their first body so results are stable. */
+  int *id = malloc(sizeof(int) * (size_t)n);
+  if (!id) goto nomem;
+  for (int i = 0; i < n; i++) id[i] = -1;
+  for (int i = 0; i < n; i++) {
+    int r = find_root(parent, i);
+    if (id[r] < 0) id[r] = out->ncluster++;
+    out->cluster_of[i] = id[r];
+  }
+  free(id);
+  out->cluster = calloc((size_t)out->ncluster, sizeof(hd_cluster));
+  if (!out->cluster) goto nomem;
+  for (int i = 0; i < n; i++) out->cluster[out->cluster_of[i]].nmember++;
+  for (int c = 0; c < out->ncluster; c++) {
+    out->cluster[c].member = malloc(sizeof(int) * (size_t)out->cluster[c].nmember);
+    if (!out->cluster[c].member) goto nomem;
+    out->cluster[c].nmember = 0;
+  }
+  for (int i = 0; i < n; i++) {
+    hd_cluster *c = &out->cluster[out->cluster_of[i]];
+    c->member[c->nmember++] = i;
+    if (grounded[i]) c->grounded = 1;
+  }
+  for (int c = 0; c < out->ncluster; c++) {
+    hd_cluster *cl = &out->cluster[c];
+    for (int k = 0; k < cl->nmember; k++) {
+      const hd_body_def *b = &m->body[cl->member[k]];
+      cl->mass += b->mass;
+      for (int d = 0; d < 3; d++) cl->com[d] += b->mass * b->com[d];
+    }
+    for (int d = 0; d < 3; d++) cl->com[d] /= cl->mass;
+    /* Parallel-axis theorem: I_c = sum I_i + m_i (|r|^2 1 - r r^T), r = com_i - com_c. */
+    for (int k = 0; k < cl->nmember; k++) {
+      const hd_body_def *b = &m->body[cl->member[k]];
+      double r[3] = {b->com[0] - cl->com[0], b->com[1] - cl->com[1], b->com[2] - cl->com[2]};
+      double r2 = hd_dot3(r, r);
+      for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+          cl->inertia[3 * i + j] += b->inertia[3 * i + j] + b->mass * ((i == j ? r2 : 0.0) - r[i] * r[j]);
+    }
+  }
+  free(parent);
+  free(grounded);
+  return HD_OK;
+nomem:
+  free(parent);
+  free(grounded);
+  hd_clusters_free(out);
+  return HD_ENOMEM;
+}
+
+void hd_clusters_free(hd_clusters *c) {
+  if (!c) return;
+  if (c->cluster)
+    for (int i = 0; i < c->ncluster; i++) free(c->cluster[i].member);
+  free(c->cluster);
+  free(c->cluster_of);
+  memset(c, 0, sizeof *c);
+}
+
+int hd_initial_states(const hd_model *m, hd_body_state *out) {
+  hd_clusters trees;
+  int rc = hd_clusters_build(m, 0, &trees);
+  if (rc) return rc;
+  for (int t = 0; t < trees.ncluster; t++) {
+    const hd_cluster *c = &trees.cluster[t];
+    const hd_body_def *src = NULL;
+    for (int k = 0; k < c->nmember; k++)
+      if (m->body[c->member[k]].has_initial) src = &m->body[c->member[k]];
+    double R0[9], t0[3] = {0, 0, 0}, v0[3] = {0, 0, 0}, w0[3] = {0, 0, 0};
+    double rpy[3] = {0, 0, 0};
+    if (src) {
+      memcpy(t0, src->disp0, sizeof t0);
+      memcpy(rpy, src->disp0 + 3, sizeof rpy);
+      memcpy(v0, src->vel0, sizeof v0);
+      memcpy(w0, src->vel0 + 3, sizeof w0);
+    }
+    hd_rpy_to_mat(rpy, R0);
+    for (int k = 0; k < c->nmember; k++) {
+      const hd_body_def *b = &m->body[c->member[k]];
+      hd_body_state *s = &out[c->member[k]];
+      memcpy(s->R, R0, sizeof R0);
+      hd_mat_to_quat(R0, s->quat);
+      memcpy(s->origin, t0, sizeof t0);
+      double rc_[3];
+      hd_mat3_vec(R0, b->com, rc_);
+      double wxr[3];
+      hd_cross(w0, rc_, wxr);
+      for (int d = 0; d < 3; d++) {
+        s->com[d] = rc_[d] + t0[d];
+        s->vel[d] = v0[d] + wxr[d];
+        s->omega[d] = w0[d];
+      }
+    }
+  }
+  hd_clusters_free(&trees);
+  return HD_OK;
+}
+
+void hd_cluster_member_state(const hd_cluster *c, const hd_body_def *b, const double com[3],
+                             const double q[4], const double vel[3], const double omega[3],
+                             hd_body_state *s) {
+  /* All frames coincide when undisplaced, so a member's orientation is the
+   * cluster's, and its points move as R (p0 - com0) + com. */
+  memcpy(s->quat, q, sizeof s->quat);
+  hd_quat_to_mat(q, s->R);
+  double r0[3] = {b->com[0] - c->com[0], b->com[1] - c->com[1], b->com[2] - c->com[2]};
+  double r[3], o0[3] = {-c->com[0], -c->com[1], -c->com[2]}, ro[3], wxr[3];
+  hd_mat3_vec(s->R, r0, r);
+  hd_mat3_vec(s->R, o0, ro);
+  hd_cross(omega, r, wxr);
+  for (int d = 0; d < 3; d++) {
+    s->com[d] = com[d] + r[d];
+    s->origin[d] = com[d] + ro[d];
+    s->vel[d] = vel[d] + wxr[d];
+    s->omega[d] = omega[d];
+  }
+}
+
+void hd_body_state_point(const hd_body_state *s, const double p0[3], double out[3]) {
+  double r[3];
+  hd_mat3_vec(s->R, p0, r);
+  for (int d = 0; d < 3; d++) out[d] = r[d] + s->origin[d];
+}
+
+void hd_body_state_point_velocity(const hd_body_state *s, const double p[3], double out[3]) {
+  double r[3] = {p[0] - s->com[0], p[1] - s->com[1], p[2] - s->com[2]}, wxr[3];
+  hd_cross(s->omega, r, wxr);
+  for (int d = 0; d < 3; d++) out[d] = s->vel[d] + wxr[d];
+}

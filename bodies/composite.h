@@ -1,0 +1,40 @@
+/* Groups of bodies: joint trees (for initial conditions) and rigid clusters
+ * (bodies welded by fixed joints, lumped into one rigid body by the
+ * single-body formulation), with their composite mass properties. */
+#ifndef HYDRODE_BODIES_COMPOSITE_H
+#define HYDRODE_BODIES_COMPOSITE_H
+
+#include <hydrode/hd_force.h>
+#include <hydrode/hd_model.h>
+
+typedef struct hd_cluster {
+  int nmember;
+  int *member;           /* body indices */
+  int grounded;          /* 1 when welded to the world */
+  double mass;           /* kg */
+  double com[3];         /* m, composite CM, undisplaced frame */
+  double inertia[9];     /* kg m^2, about the composite CM, undisplaced axes */
+} hd_cluster;
+
+typedef struct hd_clusters {
+  int ncluster;
+  hd_cluster *cluster;
+  int *cluster_of;       /* nbody: cluster index of each body */
+} hd_clusters;
+
+/* Lump bodies connected by joints. fixed_only = 1: only fixed joints weld
+ * (rigid clusters); 0: every joint connects (joint trees). Returns 0 or HD_ENOMEM. */
+int hd_clusters_build(const hd_model *m, int fixed_only, hd_clusters *out);
+void hd_clusters_free(hd_clusters *c);
+
+/* Initial kinematics of every body: each joint tree moves rigidly with the
+ * displacement and velocity of the one body in it that has them. */
+int hd_initial_states(const hd_model *m, hd_body_state *out);
+
+/* Kinematics of a member body from its cluster's rigid motion: composite CM
+ * position, orientation, CM velocity and angular velocity. */
+void hd_cluster_member_state(const hd_cluster *c, const hd_body_def *b, const double com[3],
+                             const double q[4], const double vel[3], const double omega[3],
+                             hd_body_state *out);
+
+#endif

@@ -1,0 +1,39 @@
+# Every dependency is a Debian package, found through its own CMake config or
+# pkg-config. A missing one stops the configure step naming the package.
+find_package(PkgConfig)
+if(NOT PKG_CONFIG_FOUND)
+  message(FATAL_ERROR "pkg-config not found: apt-get install pkg-config")
+endif()
+
+function(hd_require_pkg var module debian)
+  pkg_check_modules(${var} QUIET IMPORTED_TARGET ${module})
+  if(NOT ${var}_FOUND)
+    message(FATAL_ERROR "hydrode needs ${module}: apt-get install ${debian}")
+  endif()
+endfunction()
+
+hd_require_pkg(ODE ode libode-dev)
+hd_require_pkg(YAML yaml-0.1 libyaml-dev)
+hd_require_pkg(LAPACKE lapacke liblapacke-dev)
+hd_require_pkg(OPENBLAS openblas libopenblas-dev)
+
+# ODE must be built in double precision: hydrode's physics is double throughout.
+execute_process(COMMAND ${PKG_CONFIG_EXECUTABLE} --variable=precision ode
+  OUTPUT_VARIABLE HD_ODE_PRECISION OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(NOT HD_ODE_PRECISION STREQUAL "dDOUBLE")
+  message(FATAL_ERROR "ODE is built with precision '${HD_ODE_PRECISION}'; hydrode needs dDOUBLE "
+                      "(Debian's libode-dev is double precision: apt-get install libode-dev)")
+endif()
+
+find_package(SUNDIALS CONFIG QUIET COMPONENTS cvode nvecserial sunlinsoldense sunmatrixdense sunnonlinsolfixedpoint)
+if(NOT SUNDIALS_FOUND)
+  message(FATAL_ERROR "hydrode needs SUNDIALS (CVODE): apt-get install libsundials-dev")
+endif()
+
+find_library(HD_LIBM m)
+add_library(hd_deps INTERFACE)
+target_link_libraries(hd_deps INTERFACE
+  PkgConfig::ODE PkgConfig::YAML PkgConfig::LAPACKE PkgConfig::OPENBLAS
+  SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
+  SUNDIALS::sunmatrixdense_shared SUNDIALS::sunnonlinsolfixedpoint_shared ${HD_LIBM})
+add_library(hd::deps ALIAS hd_deps)

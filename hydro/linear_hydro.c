@@ -1,0 +1,57 @@
+/* Linear hydro terms as a force module (linear_hydro.h). */
+#include "hydro/linear_hydro.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "bodies/spatial.h"
+
+static void ref_point_world(const hd_linear_hydro *h, const hd_body_state *s, double p[3]) {
+  hd_body_state_point(s, h->ref, p);
+}
+
+void hd_linear_hydro_displacement(const hd_model *m, int h, const hd_body_state *s, double xi[6]) {
+  const hd_linear_hydro *hy = &m->hydro[h];
+  double p[3];
+  ref_point_world(hy, s, p);
+  for (int d = 0; d < 3; d++) xi[d] = p[d] - hy->ref[d];
+  hd_mat_to_rpy(s->R, xi + 3);
+}
+
+void hd_linear_hydro_added_mass(const hd_model *m, int h, const hd_body_state *s, double A_cm[36]) {
+  const hd_linear_hydro *hy = &m->hydro[h];
+  double p[3], d[3];
+  ref_point_world(hy, s, p);
+  for (int k = 0; k < 3; k++) d[k] = p[k] - s->com[k];
+  hd_mat6_transfer(hy->A, d, A_cm);
+}
+
+static int compute(const void *self, const hd_model *m, double t, const hd_body_state *bodies,
+                   const double *x, double *wrench) {
+  for (int h = 0; h < m->nhydro; h++) {
+    const hd_linear_hydro *hy = &m->hydro[h];
+    int b = m->hydro_body[h];
+    const hd_body_state *s = &bodies[b];
+    double p[3], xi[6], nu[6], f[6];
+    ref_point_world(hy, s, p);
+    hd_linear_hydro_displacement(m, h, s, xi);
+    hd_body_state_point_velocity(s, p, nu);
+    memcpy(nu + 3, s->omega, 3 * sizeof(double));
+    for (int i = 0; i < 6; i++) {
+      double v = hy->F0[i];
+      for (int j = 0; j < 6; j++)
+        v -= hy->C[6 * i + j] * xi[j] + hy->B_lin[6 * i + j] * nu[j] +
+             hy->B_quad[6 * i + j] * nu[j] * fabs(nu[j]);
+      f[i] = v;
+    }
+    double d[3] = {p[0] - s->com[0], p[1] - s->com[1], p[2] - s->com[2]}, w[6];
+    hd_wrench_transfer(f, d, w);
+    for (int i = 0; i < 6; i++) wrench[6 * b + i] += w[i];
+  }
+  return 0;
+}
+
+const hd_force_ops hd_linear_hydro_ops = {
+    .name = "Hydro",
+    .compute = compute,
+};

@@ -1,0 +1,31 @@
+/* hydrode — error codes shared by every public function.
+ *
+ * Functions returning int give 0 on success and a negative HD_E... code on
+ * failure. Constructors return NULL and write a message into a caller's buffer
+ * that names the file, line and key (or the body / line) at fault. */
+#ifndef HYDRODE_HD_ERROR_H
+#define HYDRODE_HD_ERROR_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum {
+  HD_OK = 0,
+  HD_EINVAL = -1,    /* bad argument (NULL pointer, index out of range, bad name) */
+  HD_ENOMEM = -2,    /* allocation failed */
+  HD_EIO = -3,       /* file could not be read or written */
+  HD_ESCENE = -4,    /* scene text is malformed or non-physical */
+  HD_ENUMERIC = -5,  /* numerical failure: non-finite state, solver failure */
+  HD_ESTATE = -6     /* call not allowed in the sim's current state (e.g. stepping a failed sim) */
+};
+
+/* Short description of an HD_E... code ("bad input", ...). Never NULL. */
+const char *hd_error_string(int code);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

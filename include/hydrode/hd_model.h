@@ -1,0 +1,140 @@
+/* hydrode — the immutable model.
+ *
+ * A scene file compiles once into an hd_model; nothing changes it during a run
+ * and any number of hd_sim may share it (the mjModel / mjData split).
+ *
+ * Frames. Every body is described in the UNDISPLACED configuration, in which
+ * all body frames coincide with the inertial frame (origin at still water
+ * level, z up, x along the 0-degree wave/wind direction). Centres of mass,
+ * inertias, hydro reference points and joint anchors are therefore all given
+ * in that one common frame. A body's motion is its displacement from there:
+ * the pose of its frame (a point initially at the origin, plus a rotation).
+ *
+ * DOF order everywhere: surge, sway, heave, roll, pitch, yaw. SI inside;
+ * angles in radians inside (the scene loader converts degrees). */
+#ifndef HYDRODE_HD_MODEL_H
+#define HYDRODE_HD_MODEL_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define HD_NAME_MAX 64   /* longest body / joint / channel name incl. NUL */
+#define HD_PATH_MAX 1024 /* longest file path incl. NUL */
+#define HD_WORLD (-1)    /* body index meaning "the inertial frame" */
+
+typedef enum hd_formulation {
+  HD_MULTIBODY = 0,  /* every body is an ODE body; joints are ODE joints */
+  HD_SINGLE_BODY = 1 /* bodies rigidly joined are lumped into one 6-DOF body (CVODE) */
+} hd_formulation;
+
+typedef enum hd_joint_type {
+  HD_JOINT_FIXED = 0,  /* welds body2 to body1 */
+  HD_JOINT_HINGE = 1,  /* one rotation about axis through anchor */
+  HD_JOINT_SLIDER = 2  /* one translation along axis */
+} hd_joint_type;
+
+/* Linear hydrodynamic terms of one body, all about its reference point, in the
+ * inertial frame (the linear potential-flow convention of WEC-Sim and OpenFAST
+ * HydroDyn's AddF0 / AddCLin / AddBLin / AddBQuad). The engine transfers them
+ * to the body's centre of mass. Matrices are 6x6 row-major, DOF order surge..yaw;
+ * units follow the DOFs (N/m, N/rad, N m/m, N m/rad; kg, kg m, kg m^2; ...). */
+typedef struct hd_linear_hydro {
+  double ref[3];         /* m, reference point (undisplaced frame) */
+  double C[36];          /* restoring stiffness on the displacement [m, rad] */
+  double A[36];          /* constant added mass (symmetric positive semi-definite) */
+  double B_lin[36];      /* linear damping on the velocity [m/s, rad/s] */
+  double B_quad[36];     /* quadratic damping: F_i = -sum_j B_quad[i][j] v_j |v_j| */
+  double F0[6];          /* constant force [N] and moment [N m] about ref */
+  int has_added_mass;    /* 1 when A is not all zero */
+} hd_linear_hydro;
+
+typedef struct hd_body_def {
+  char name[HD_NAME_MAX];   /* unique; "world" is reserved */
+  double mass;              /* kg, > 0 */
+  double com[3];            /* m, centre of mass (undisplaced frame) */
+  double inertia[9];        /* kg m^2, 3x3 about the CM, row-major, symmetric positive definite */
+  double disp0[6];          /* initial displacement of the body frame: m, m, m, rad, rad, rad
+                               (roll-pitch-yaw, R = Rz(yaw) Ry(pitch) Rx(roll)), about the origin */
+  double vel0[6];           /* initial velocity of the frame origin (m/s) and angular velocity (rad/s), inertial */
+  int has_initial;          /* 1 when disp0 or vel0 was given (moves the whole joint tree rigidly) */
+  int hydro;                /* index into hd_model.hydro, or -1 */
+} hd_body_def;
+
+typedef struct hd_joint_def {
+  char name[HD_NAME_MAX];
+  hd_joint_type type;
+  int body1;                /* body index, or HD_WORLD */
+  int body2;                /* body index, or HD_WORLD; body1 != body2 */
+  double anchor[3];         /* m, hinge point (undisplaced frame) */
+  double axis[3];           /* unit axis (undisplaced frame); hinge and slider */
+  double stiffness;         /* N m/rad (hinge) or N/m (slider), >= 0 */
+  double damping;           /* N m s/rad or N s/m, >= 0 */
+} hd_joint_def;
+
+typedef enum hd_format {
+  HD_FORMAT_OUT = 1,  /* OpenFAST text .out (tab separated) */
+  HD_FORMAT_CSV = 2   /* comma-separated, one header line with "name [unit]" */
+} hd_format;
+
+typedef struct hd_output_def {
+  char **patterns;          /* channel names or glob patterns ('*', '?'), case-insensitive */
+  int *pattern_line;        /* scene line of each pattern (for messages), 0 if unknown */
+  int npattern;             /* 0 = every channel */
+  int decimation;           /* write every n-th step, >= 1 */
+  int formats;              /* bit set of hd_format */
+  char file[HD_PATH_MAX];   /* base name without extension; "" = scene name */
+} hd_output_def;
+
+typedef struct hd_model {
+  char scene_path[HD_PATH_MAX];  /* file the model came from ("" if built in memory) */
+  char name[HD_NAME_MAX];        /* scene name: file stem unless the scene sets one */
+  char title[256];               /* free description line, written to .out headers */
+
+  /* simulation */
+  double dt;                     /* s, fixed step, > 0 */
+  double duration;               /* s, >= 0 */
+  hd_formulation formulation;
+  int platform;                  /* body whose channels carry OpenFAST's Ptfm prefix, or -1 */
+  double probe_angle;            /* rad: re-probe the added-mass response when any body turned this much */
+
+  /* environment */
+  double rho;                    /* kg/m^3, water density */
+  double g;                      /* m/s^2, gravity along -z */
+  double water_depth;            /* m, > 0 */
+
+  int nbody;
+  hd_body_def *body;
+  int njoint;
+  hd_joint_def *joint;
+  int nhydro;
+  hd_linear_hydro *hydro;
+  int *hydro_body;               /* body index of each hydro entry */
+
+  hd_output_def output;
+} hd_model;
+
+/* Load and validate a scene file. `overrides` is an array of "key.path=value"
+ * strings applied on top of the file (as `--set`), may be NULL when noverride
+ * is 0. On failure returns NULL and writes "file:line:column: key.path: what"
+ * into err (errlen bytes). */
+hd_model *hd_model_load(const char *path, const char *const *overrides, int noverride,
+                        char *err, size_t errlen);
+
+/* Same, from scene text in memory; `name` stands in for the file name in messages. */
+hd_model *hd_model_parse(const char *text, size_t len, const char *name,
+                         const char *const *overrides, int noverride, char *err, size_t errlen);
+
+/* Free a model and everything it owns. Accepts NULL. Every sim made from it
+ * must be destroyed first. */
+void hd_model_free(hd_model *m);
+
+/* Index of the body with this name (case-sensitive), or -1. */
+int hd_model_body_index(const hd_model *m, const char *name);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,13 @@
+/* hydrode — umbrella header: the whole public C API. */
+#ifndef HYDRODE_HYDRODE_H
+#define HYDRODE_HYDRODE_H
+
+#include "hd_error.h"
+#include "hd_model.h"
+#include "hd_force.h"
+#include "hd_sim.h"
+#include "hd_output.h"
+
+#define HD_VERSION_STRING "0.1.0"
+
+#endif

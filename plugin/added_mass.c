@@ -1,0 +1,190 @@
+/* Implicit added mass for the multibody (ODE) path.
+ *
+ * ODE bodies carry a scalar mass and a 3x3 inertia, but a body in water moves
+ * as if its mass matrix were M + A with A a full 6x6 (6N x 6N between bodies).
+ * Applying -A a with the previous step's acceleration is unstable once A
+ * exceeds M (the known failure of lagged schemes). Instead we use that, for a
+ * fixed state, an ODE step (dWorldStep, a direct constraint solve) is affine
+ * in the applied wrenches: the new velocities of the added-mass bodies are
+ *     u(W + f) = u(W) + P f,
+ * with P (n x n, n = 6 x bodies with added mass) the constrained response,
+ * joints and all. P is measured by probing: step with unit wrenches on each
+ * DOF from a saved state and restore. Then the added-mass wrench that makes
+ * f = -A (u_new - u_old)/h exact solves
+ *     (h I + A P) f = -A (u(W) - u_old),
+ * and the real step is taken with W + f: the same as integrating (M + A),
+ * couplings through joints included, stable for any A/M. P depends on the
+ * configuration only through the bodies' orientations, so it is re-probed
+ * when any body has turned more than model.probe_angle since the last probe. */
+#include <hydrode/hd_error.h>
+#include <lapacke.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bodies/spatial.h"
+#include "hydro/linear_hydro.h"
+#include "plugin/sim_internal.h"
+
+struct hd_added_mass {
+  int nb;          /* bodies with added mass */
+  int *body;       /* their indices */
+  int n;           /* 6 nb */
+  double *P;       /* n x n response, column-major (unit wrench -> velocity change) */
+  double *Msys;    /* n x n system matrix, column-major */
+  double *A;       /* n x n added mass at the CMs, row-major */
+  double *Ab;      /* 36 scratch */
+  double *u_old, *u_base, *u, *rhs;
+  double *W_probe; /* 6 per model body */
+  double *scale;   /* n: probe magnitude per DOF */
+  int *ipiv;
+  double *q_probe; /* 4 per model body: orientations at the last probe */
+  int valid;
+  long nprobe;
+};
+
+hd_added_mass *hd_added_mass_create(const hd_model *m) {
+  hd_added_mass *am = calloc(1, sizeof *am);
+  if (!am) return NULL;
+  am->body = malloc(sizeof(int) * (size_t)m->nbody);
+  if (!am->body) goto fail;
+  for (int b = 0; b < m->nbody; b++) {
+    int has = 0;
+    for (int h = 0; h < m->nhydro; h++) has |= m->hydro_body[h] == b && m->hydro[h].has_added_mass;
+    if (has) am->body[am->nb++] = b;
+  }
+  int n = am->n = 6 * am->nb;
+  size_t nn = (size_t)n * (size_t)n;
+  am->P = calloc(nn, sizeof(double));
+  am->Msys = calloc(nn, sizeof(double));
+  am->A = calloc(nn, sizeof(double));
+  am->Ab = calloc(36, sizeof(double));
+  am->u_old = calloc((size_t)n, sizeof(double));
+  am->u_base = calloc((size_t)n, sizeof(double));
+  am->u = calloc((size_t)n, sizeof(double));
+  am->rhs = calloc((size_t)n, sizeof(double));
+  am->scale = calloc((size_t)n, sizeof(double));
+  am->ipiv = calloc((size_t)n, sizeof(int));
+  am->W_probe = calloc((size_t)m->nbody * 6, sizeof(double));
+  am->q_probe = calloc((size_t)m->nbody * 4, sizeof(double));
+  if (!am->P || !am->Msys || !am->A || !am->Ab || !am->u_old || !am->u_base || !am->u ||
+      !am->rhs || !am->scale || !am->ipiv || !am->W_probe || !am->q_probe)
+    goto fail;
+  for (int i = 0; i < am->nb; i++) {
+    const hd_body_def *bd = &m->body[am->body[i]];
+    /* Probe magnitudes giving velocity changes of order 1 m/s or 1 rad/s:
+     * the response is affine, so any size is exact up to round-off. */
+    double Iavg = (bd->inertia[0] + bd->inertia[4] + bd->inertia[8]) / 3.0;
+    for (int c = 0; c < 3; c++) {
+      am->scale[6 * i + c] = bd->mass / m->dt;
+      am->scale[6 * i + 3 + c] = Iavg / m->dt;
+    }
+  }
+  return am;
+fail:
+  hd_added_mass_destroy(am);
+  return NULL;
+}
+
+void hd_added_mass_destroy(hd_added_mass *am) {
+  if (!am) return;
+  free(am->body);
+  free(am->P);
+  free(am->Msys);
+  free(am->A);
+  free(am->Ab);
+  free(am->u_old);
+  free(am->u_base);
+  free(am->u);
+  free(am->rhs);
+  free(am->scale);
+  free(am->ipiv);
+  free(am->W_probe);
+  free(am->q_probe);
+  free(am);
+}
+
+void hd_added_mass_invalidate(hd_added_mass *am) {
+  if (am) am->valid = 0;
+}
+
+long hd_added_mass_probe_count(const hd_added_mass *am) { return am ? am->nprobe : 0; }
+
+static void read_velocities(const hd_added_mass *am, const hd_sim *s, double *u) {
+  for (int i = 0; i < am->nb; i++) hd_ode_world_get_velocity(s->ode, am->body[i], u + 6 * i);
+}
+
+static int needs_probe(const hd_added_mass *am, const hd_sim *s) {
+  if (!am->valid) return 1;
+  for (int b = 0; b < s->m->nbody; b++)
+    if (hd_quat_angle_between(s->bs[b].quat, am->q_probe + 4 * b) > s->m->probe_angle) return 1;
+  return 0;
+}
+
+static int probe(hd_added_mass *am, hd_sim *s, const double *W) {
+  size_t n6 = (size_t)s->m->nbody * 6;
+  for (int k = 0; k < am->n; k++) {
+    memcpy(am->W_probe, W, n6 * sizeof(double));
+    am->W_probe[6 * am->body[k / 6] + k % 6] += am->scale[k];
+    if (hd_ode_world_step(s->ode, am->W_probe, s->m->dt)) return HD_ENUMERIC;
+    read_velocities(am, s, am->u);
+    hd_ode_world_restore(s->ode);
+    for (int i = 0; i < am->n; i++) am->P[i + (size_t)am->n * k] = (am->u[i] - am->u_base[i]) / am->scale[k];
+  }
+  for (int b = 0; b < s->m->nbody; b++) memcpy(am->q_probe + 4 * b, s->bs[b].quat, 4 * sizeof(double));
+  am->valid = 1;
+  am->nprobe++;
+  return HD_OK;
+}
+
+/* Block-diagonal A at the CMs for the current state (one 6x6 per body, the
+ * sum of its hydro entries). */
+static void assemble_added_mass(hd_added_mass *am, const hd_sim *s) {
+  int n = am->n;
+  memset(am->A, 0, sizeof(double) * (size_t)n * (size_t)n);
+  for (int h = 0; h < s->m->nhydro; h++) {
+    if (!s->m->hydro[h].has_added_mass) continue;
+    int b = s->m->hydro_body[h], i = 0;
+    while (am->body[i] != b) i++;
+    hd_linear_hydro_added_mass(s->m, h, &s->bs[b], am->Ab);
+    for (int r = 0; r < 6; r++)
+      for (int c = 0; c < 6; c++) am->A[(size_t)(6 * i + r) * n + 6 * i + c] += am->Ab[6 * r + c];
+  }
+}
+
+int hd_added_mass_apply(hd_added_mass *am, hd_sim *s, double *W, double *added) {
+  int n = am->n;
+  double h = s->m->dt;
+  for (int i = 0; i < am->nb; i++) {
+    const hd_body_state *b = &s->bs[am->body[i]];
+    memcpy(am->u_old + 6 * i, b->vel, 3 * sizeof(double));
+    memcpy(am->u_old + 6 * i + 3, b->omega, 3 * sizeof(double));
+  }
+  hd_ode_world_save(s->ode);
+  if (hd_ode_world_step(s->ode, W, h))
+    return hd_sim_fail(s, HD_ENUMERIC, "ODE step failed in the added-mass probe at t = %.6g s", s->t);
+  read_velocities(am, s, am->u_base);
+  hd_ode_world_restore(s->ode);
+  if (needs_probe(am, s) && probe(am, s, W))
+    return hd_sim_fail(s, HD_ENUMERIC, "ODE step failed in the added-mass probe at t = %.6g s", s->t);
+  assemble_added_mass(am, s);
+  for (int r = 0; r < n; r++) {
+    double acc = 0;
+    for (int c = 0; c < n; c++) {
+      double ap = 0;
+      for (int k = 0; k < n; k++) ap += am->A[(size_t)r * n + k] * am->P[k + (size_t)n * c];
+      am->Msys[r + (size_t)n * c] = ap + (r == c ? h : 0.0);
+      acc += am->A[(size_t)r * n + c] * (am->u_base[c] - am->u_old[c]);
+    }
+    am->rhs[r] = -acc;
+  }
+  lapack_int info = LAPACKE_dgesv_work(LAPACK_COL_MAJOR, n, 1, am->Msys, n, am->ipiv, am->rhs, n);
+  if (info != 0)
+    return hd_sim_fail(s, HD_ENUMERIC, "added-mass system is singular at t = %.6g s", s->t);
+  memset(added, 0, sizeof(double) * (size_t)s->m->nbody * 6);
+  for (int i = 0; i < am->nb; i++)
+    for (int c = 0; c < 6; c++) {
+      added[6 * am->body[i] + c] = am->rhs[6 * i + c];
+      W[6 * am->body[i] + c] += am->rhs[6 * i + c];
+    }
+  return HD_OK;
+}

@@ -1,0 +1,207 @@
+/* The channel registry: every output quantity with a name, a unit and a
+ * description, its value refreshed after every step.
+ *
+ * Per body (prefix "Ptfm" for the platform body, the body's name otherwise):
+ *   <P>Surge <P>Sway <P>Heave (m), <P>Roll <P>Pitch <P>Yaw (deg): displacement
+ *   of the body frame origin and roll-pitch-yaw of its orientation;
+ *   <P>TVxi.. (m/s), <P>RVxi.. (deg/s), <P>TAxi.. (m/s^2), <P>RAxi.. (deg/s^2);
+ * per force module and body: <P><Module>Fxi Fyi Fzi (N) and Mxi Myi Mzi (N m),
+ * moments about the body frame origin, inertial axes; the implicit added
+ * mass is the module "AddMass". */
+#include <ctype.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bodies/spatial.h"
+#include "plugin/sim_internal.h"
+
+#define HD_RAD2DEG (180.0 / 3.14159265358979323846)
+
+typedef enum {
+  CH_DISP,     /* comp 0..5 */
+  CH_VEL,      /* comp 0..5: velocity of the origin, angular velocity */
+  CH_ACC,      /* comp 0..5 */
+  CH_FORCE,    /* module wrench, comp 0..5, about the origin */
+  CH_ADDED     /* implicit added-mass wrench, comp 0..5 */
+} ch_kind;
+
+typedef struct channel {
+  char name[HD_NAME_MAX];
+  char unit[16];
+  char desc[128];
+  ch_kind kind;
+  int body, module, comp;
+} channel;
+
+struct hd_channels {
+  int n, cap;
+  channel *ch;
+  double *value;
+};
+
+static int add(hd_channels *c, const char *name, const char *unit, const char *desc, ch_kind kind,
+               int body, int module, int comp) {
+  if (c->n == c->cap) {
+    int cap = c->cap ? 2 * c->cap : 64;
+    channel *nc = realloc(c->ch, sizeof(channel) * (size_t)cap);
+    if (!nc) return -1;
+    c->ch = nc;
+    c->cap = cap;
+  }
+  channel *h = &c->ch[c->n++];
+  snprintf(h->name, sizeof h->name, "%s", name);
+  snprintf(h->unit, sizeof h->unit, "%s", unit);
+  snprintf(h->desc, sizeof h->desc, "%s", desc);
+  h->kind = kind;
+  h->body = body;
+  h->module = module;
+  h->comp = comp;
+  return 0;
+}
+
+static int add_wrench(hd_channels *c, const char *prefix, const char *bname, const char *tag,
+                      const char *what, ch_kind kind, int body, int module) {
+  static const char *const comp[6] = {"Fxi", "Fyi", "Fzi", "Mxi", "Myi", "Mzi"};
+  static const char *const axis[6] = {"x", "y", "z", "x", "y", "z"};
+  for (int k = 0; k < 6; k++) {
+    char name[HD_NAME_MAX * 2], desc[256];
+    snprintf(name, sizeof name, "%s%s%s", prefix, tag, comp[k]);
+    snprintf(desc, sizeof desc, "%s %s on body '%s' along inertial %s%s", what,
+             k < 3 ? "force" : "moment about the body frame origin", bname, axis[k],
+             k < 3 ? "" : "");
+    if (add(c, name, k < 3 ? "N" : "N m", desc, kind, body, module, k)) return -1;
+  }
+  return 0;
+}
+
+static int body_channels(hd_channels *c, const hd_sim *s, int b) {
+  const hd_model *m = s->m;
+  const char *bn = m->body[b].name;
+  const char *prefix = b == m->platform ? "Ptfm" : bn;
+  static const char *const dn[6] = {"Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"};
+  static const char *const ax[3] = {"x", "y", "z"};
+  char name[HD_NAME_MAX * 2], desc[256];
+  for (int k = 0; k < 6; k++) {
+    snprintf(name, sizeof name, "%s%s", prefix, dn[k]);
+    snprintf(desc, sizeof desc, "%s of body '%s' (%s)", dn[k], bn,
+             k < 3 ? "displacement of its frame origin" : "roll-pitch-yaw angle, R = Rz Ry Rx");
+    if (add(c, name, k < 3 ? "m" : "deg", desc, CH_DISP, b, -1, k)) return -1;
+  }
+  static const char *const vk[2][2] = {{"TV", "RV"}, {"TA", "RA"}};
+  static const char *const vu[2][2] = {{"m/s", "deg/s"}, {"m/s^2", "deg/s^2"}};
+  for (int order = 0; order < 2; order++)
+    for (int k = 0; k < 6; k++) {
+      snprintf(name, sizeof name, "%s%s%si", prefix, vk[order][k / 3], ax[k % 3]);
+      snprintf(desc, sizeof desc, "%s %s of body '%s' along inertial %s", k < 3 ? "translational" : "rotational",
+               order == 0 ? "velocity" : "acceleration", bn, ax[k % 3]);
+      if (k < 3) strncat(desc, " (at its frame origin)", sizeof desc - strlen(desc) - 1);
+      if (add(c, name, vu[order][k / 3], desc, order == 0 ? CH_VEL : CH_ACC, b, -1, k)) return -1;
+    }
+  int has_hydro = m->body[b].hydro >= 0, has_added = 0;
+  for (int h = 0; h < m->nhydro; h++) has_added |= m->hydro_body[h] == b && m->hydro[h].has_added_mass;
+  for (int i = 0; i < s->nmod; i++) {
+    if (!s->mod[i].acts_on_all && !has_hydro) continue;
+    if (add_wrench(c, prefix, bn, s->mod[i].ops->name, s->mod[i].ops->name, CH_FORCE, b, i)) return -1;
+  }
+  if (has_added && add_wrench(c, prefix, bn, "AddMass", "implicit added-mass", CH_ADDED, b, -1))
+    return -1;
+  return 0;
+}
+
+hd_channels *hd_channels_create(const hd_sim *s) {
+  hd_channels *c = calloc(1, sizeof *c);
+  if (!c) return NULL;
+  for (int b = 0; b < s->m->nbody; b++)
+    if (body_channels(c, s, b)) {
+      hd_channels_destroy(c);
+      return NULL;
+    }
+  c->value = calloc((size_t)(c->n ? c->n : 1), sizeof(double));
+  if (!c->value) {
+    hd_channels_destroy(c);
+    return NULL;
+  }
+  return c;
+}
+
+void hd_channels_destroy(hd_channels *c) {
+  if (!c) return;
+  free(c->ch);
+  free(c->value);
+  free(c);
+}
+
+/* Wrench at the CM -> moment about the body frame origin. */
+static double wrench_at_origin(const hd_body_state *b, const double *w, int comp) {
+  double d[3] = {b->com[0] - b->origin[0], b->com[1] - b->origin[1], b->com[2] - b->origin[2]};
+  double o[6];
+  hd_wrench_transfer(w, d, o);
+  return o[comp];
+}
+
+void hd_channels_update(hd_channels *c, const hd_sim *s) {
+  for (int i = 0; i < c->n; i++) {
+    const channel *h = &c->ch[i];
+    const hd_body_state *b = &s->bs[h->body];
+    double v = NAN;
+    switch (h->kind) {
+      case CH_DISP:
+        if (h->comp < 3) {
+          v = b->origin[h->comp];
+        } else {
+          double rpy[3];
+          hd_mat_to_rpy(b->R, rpy);
+          v = rpy[h->comp - 3] * HD_RAD2DEG;
+        }
+        break;
+      case CH_VEL:
+        if (h->comp < 3) {
+          double vo[3];
+          hd_body_state_point_velocity(b, b->origin, vo);
+          v = vo[h->comp];
+        } else {
+          v = b->omega[h->comp - 3] * HD_RAD2DEG;
+        }
+        break;
+      case CH_ACC:
+        v = s->acc[6 * h->body + h->comp] * (h->comp < 3 ? 1.0 : HD_RAD2DEG);
+        break;
+      case CH_FORCE:
+        v = wrench_at_origin(b, s->mod[h->module].wrench + 6 * h->body, h->comp);
+        break;
+      case CH_ADDED:
+        v = wrench_at_origin(b, s->wrench_added + 6 * h->body, h->comp);
+        break;
+    }
+    c->value[i] = v;
+  }
+}
+
+/* ---- public accessors ---- */
+int hd_sim_channel_count(const hd_sim *s) { return s && s->ch ? s->ch->n : 0; }
+
+int hd_sim_channel_index(const hd_sim *s, const char *name) {
+  if (!s || !s->ch || !name) return -1;
+  for (int i = 0; i < s->ch->n; i++) {
+    const char *a = s->ch->ch[i].name, *b = name;
+    while (*a && *b && tolower((unsigned char)*a) == tolower((unsigned char)*b)) a++, b++;
+    if (!*a && !*b) return i;
+  }
+  return -1;
+}
+
+const char *hd_sim_channel_name(const hd_sim *s, int i) {
+  return s && s->ch && i >= 0 && i < s->ch->n ? s->ch->ch[i].name : NULL;
+}
+const char *hd_sim_channel_unit(const hd_sim *s, int i) {
+  return s && s->ch && i >= 0 && i < s->ch->n ? s->ch->ch[i].unit : NULL;
+}
+const char *hd_sim_channel_description(const hd_sim *s, int i) {
+  return s && s->ch && i >= 0 && i < s->ch->n ? s->ch->ch[i].desc : NULL;
+}
+double hd_sim_channel_value(const hd_sim *s, int i) {
+  return s && s->ch && i >= 0 && i < s->ch->n ? s->ch->value[i] : NAN;
+}
+const double *hd_sim_channel_values(const hd_sim *s) { return s && s->ch ? s->ch->value : NULL; }

@@ -1,0 +1,129 @@
+/* hd_model lifetime: load (file or text) -> YAML tree -> overrides -> compile. */
+#include "hydrode/hd_model.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hydrode/hd_error.h"
+#include "plugin/scene.h"
+#include "plugin/scene_yaml.h"
+
+/* Scene files are a few kilobytes; the cap turns a wrong path (a mesh, a
+ * database) into a clear message instead of a huge allocation. */
+#define HD_SCENE_MAX_BYTES (64L * 1024 * 1024)
+
+static void set_err(char *err, size_t errlen, const char *fmt, const char *a, const char *b) {
+  if (err && errlen) snprintf(err, errlen, fmt, a, b);
+}
+
+/* File stem: the path without its directories and its last extension. */
+static void file_stem(const char *path, char *out, size_t cap) {
+  const char *base = path;
+  for (const char *s = path; *s; s++)
+    if (*s == '/' || *s == '\\') base = s + 1;
+  size_t len = strlen(base);
+  const char *dot = strrchr(base, '.');
+  if (dot && dot != base) len = (size_t)(dot - base);
+  if (len >= cap) len = cap - 1;
+  memcpy(out, base, len);
+  out[len] = '\0';
+}
+
+static hd_model *build(const char *text, size_t len, const char *file, const char *scene_path,
+                       const char *const *overrides, int noverride, char *err, size_t errlen) {
+  char stem[HD_NAME_MAX];
+  if (noverride < 0 || (noverride > 0 && !overrides)) {
+    set_err(err, errlen, "%s: %s", file, "overrides missing (NULL array or negative count)");
+    return NULL;
+  }
+  hd_ynode *root = hd_yaml_parse(text, len, file, err, errlen);
+  if (!root) return NULL;
+  for (int i = 0; i < noverride; i++)
+    if (hd_yaml_override(root, overrides[i], err, errlen)) {
+      hd_ynode_free(root);
+      return NULL;
+    }
+  hd_model *m = calloc(1, sizeof *m);
+  if (!m) {
+    hd_ynode_free(root);
+    set_err(err, errlen, "%s: %s", file, "out of memory");
+    return NULL;
+  }
+  file_stem(file, stem, sizeof stem);
+  int rc = hd_scene_compile(root, file, stem, m, err, errlen);
+  hd_ynode_free(root);
+  if (rc) {
+    hd_model_free(m);
+    return NULL;
+  }
+  snprintf(m->scene_path, sizeof m->scene_path, "%s", scene_path);
+  return m;
+}
+
+hd_model *hd_model_parse(const char *text, size_t len, const char *name,
+                         const char *const *overrides, int noverride, char *err, size_t errlen) {
+  if (!name) name = "<scene>";
+  if (!text) {
+    set_err(err, errlen, "%s: %s", name, "no scene text (NULL)");
+    return NULL;
+  }
+  return build(text, len, name, "", overrides, noverride, err, errlen);
+}
+
+hd_model *hd_model_load(const char *path, const char *const *overrides, int noverride,
+                        char *err, size_t errlen) {
+  if (!path || !*path) {
+    set_err(err, errlen, "%s%s", "hd_model_load: ", "no scene path given");
+    return NULL;
+  }
+  if (strlen(path) >= HD_PATH_MAX) {
+    set_err(err, errlen, "%.200s...: %s", path, "path too long");
+    return NULL;
+  }
+  FILE *f = fopen(path, "rb");
+  if (!f) {
+    set_err(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+    return NULL;
+  }
+  char *text;
+  long size = -1;
+  if (fseek(f, 0, SEEK_END) == 0) size = ftell(f);
+  if (size < 0 || size > HD_SCENE_MAX_BYTES || fseek(f, 0, SEEK_SET) != 0) {
+    fclose(f);
+    set_err(err, errlen, "%s: %s", path, size > HD_SCENE_MAX_BYTES ? "file too large for a scene"
+                                                                  : "cannot read");
+    return NULL;
+  }
+  text = malloc((size_t)size + 1);
+  if (!text || fread(text, 1, (size_t)size, f) != (size_t)size) {
+    set_err(err, errlen, "%s: %s", path, text ? "cannot read" : "out of memory");
+    fclose(f);
+    free(text);
+    return NULL;
+  }
+  fclose(f);
+  hd_model *m = build(text, (size_t)size, path, path, overrides, noverride, err, errlen);
+  free(text);
+  return m;
+}
+
+void hd_model_free(hd_model *m) {
+  if (!m) return;
+  for (int i = 0; m->output.patterns && i < m->output.npattern; i++) free(m->output.patterns[i]);
+  free(m->output.patterns);
+  free(m->output.pattern_line);
+  free(m->body);
+  free(m->joint);
+  free(m->hydro);
+  free(m->hydro_body);
+  free(m);
+}
+
+int hd_model_body_index(const hd_model *m, const char *name) {
+  if (!m || !name) return -1;
+  for (int i = 0; i < m->nbody; i++)
+    if (strcmp(m->body[i].name, name) == 0) return i;
+  return -1;
+}

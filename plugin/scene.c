@@ -1,0 +1,734 @@
+/* The strict scene compiler: every key is known, every value checked, every
+ * message names FILE:LINE:COL and the key path. */
+#include "plugin/scene.h"
+
+#include <ctype.h>
+#include <lapacke.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hydrode/hd_error.h"
+
+#define SC_PATH 256
+#define SC_DEG (3.14159265358979323846 / 180.0)
+/* Relative tolerance for "symmetric" and "positive semi-definite": matrices
+ * typed by hand or exported from BEM codes are symmetric to print precision. */
+#define SC_SYM_TOL 1e-9
+
+typedef struct sc {
+  const char *file;
+  char *err;
+  size_t errlen;
+  const hd_ynode *bodies; /* the bodies sequence, for the joint-tree check */
+} sc;
+
+static int sc_fail(const sc *c, const hd_ynode *at, const char *path, const char *fmt, ...) {
+  char what[768];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(what, sizeof what, fmt, ap);
+  va_end(ap);
+  if (c->err && c->errlen)
+    snprintf(c->err, c->errlen, "%s:%d:%d: %s: %s%s", c->file, at->line, at->col, path, what,
+             at->from_set ? " (value from --set)" : "");
+  return HD_ESCENE;
+}
+
+static int sc_nomem(const sc *c) {
+  if (c->err && c->errlen) snprintf(c->err, c->errlen, "%s: out of memory", c->file);
+  return HD_ENOMEM;
+}
+
+static void sub(char *out, const char *parent, const char *key) {
+  snprintf(out, SC_PATH, "%s%s%s", parent, *parent ? "." : "", key);
+}
+
+static void subi(char *out, const char *parent, int i) {
+  snprintf(out, SC_PATH, "%s[%d]", parent, i);
+}
+
+/* Short description of a node for "expected X, got Y" messages. */
+static const char *describe(const hd_ynode *n, char *buf, size_t len) {
+  if (n->kind == HD_YNODE_SEQ) return "a list";
+  if (n->kind == HD_YNODE_MAP) return "a mapping";
+  if (!n->text[0]) return "nothing";
+  snprintf(buf, len, "'%.40s%s'", n->text, strlen(n->text) > 40 ? "..." : "");
+  return buf;
+}
+
+/* ---- structure ----------------------------------------------------------- */
+
+static int check_map(const sc *c, const hd_ynode *n, const char *path) {
+  char d[64];
+  if (n->kind == HD_YNODE_MAP) return 0;
+  return sc_fail(c, n, path, "expected a mapping, got %s", describe(n, d, sizeof d));
+}
+
+/* Rejects duplicate and unknown keys; `allowed` ends with NULL. */
+static int check_keys(const sc *c, const hd_ynode *map, const char *path,
+                      const char *const *allowed) {
+  char kp[SC_PATH];
+  for (int i = 0; i < map->n; i++) {
+    const hd_ynode *k = map->key[i];
+    sub(kp, path, k->text);
+    for (int j = 0; j < i; j++)
+      if (strcmp(map->key[j]->text, k->text) == 0)
+        return sc_fail(c, k, kp, "duplicate key (first given at line %d)", map->key[j]->line);
+    int known = 0;
+    for (int j = 0; allowed[j]; j++) known |= strcmp(allowed[j], k->text) == 0;
+    if (!known) {
+      char list[512] = "";
+      size_t len = 0;
+      for (int j = 0; allowed[j] && len < sizeof list; j++)
+        len += (size_t)snprintf(list + len, sizeof list - len, "%s%s", j ? ", " : "", allowed[j]);
+      return sc_fail(c, k, kp, "unknown key (expected one of: %s)", list);
+    }
+  }
+  return 0;
+}
+
+static int require(const sc *c, const hd_ynode *map, const char *path, const char *key) {
+  if (hd_ynode_get(map, key)) return 0;
+  return sc_fail(c, map, *path ? path : "(top level)", "missing required key '%s'", key);
+}
+
+/* ---- scalars ------------------------------------------------------------- */
+
+/* Only decimal YAML numbers: strtod alone would also take hex, "inf", "nan". */
+static int number_text(const char *s) {
+  if (*s == '+' || *s == '-') s++;
+  if (!*s) return 0;
+  for (; *s; s++)
+    if (!isdigit((unsigned char)*s) && !strchr(".eE+-", *s)) return 0;
+  return 1;
+}
+
+static int as_number(const sc *c, const hd_ynode *n, const char *path, double *out) {
+  char d[64];
+  if (n->kind != HD_YNODE_SCALAR)
+    return sc_fail(c, n, path, "expected a number, got %s", describe(n, d, sizeof d));
+  if (n->quoted)
+    return sc_fail(c, n, path, "expected a number, got '%.40s' (quoted, so a string)", n->text);
+  char *end;
+  double v = number_text(n->text) ? strtod(n->text, &end) : 0.0;
+  if (!number_text(n->text) || *end)
+    return sc_fail(c, n, path, "expected a number, got %s", describe(n, d, sizeof d));
+  if (!isfinite(v)) return sc_fail(c, n, path, "number out of range: %s", n->text);
+  *out = v;
+  return 0;
+}
+
+static int as_string(const sc *c, const hd_ynode *n, const char *path, char *out, size_t cap) {
+  char d[64];
+  if (n->kind != HD_YNODE_SCALAR)
+    return sc_fail(c, n, path, "expected a string, got %s", describe(n, d, sizeof d));
+  if (strlen(n->text) >= cap)
+    return sc_fail(c, n, path, "longer than %zu characters", cap - 1);
+  memcpy(out, n->text, strlen(n->text) + 1);
+  return 0;
+}
+
+/* A name made of letters, digits, '_' and the characters in `extra`. */
+static int as_name(const sc *c, const hd_ynode *n, const char *path, const char *extra,
+                   char *out) {
+  int rc = as_string(c, n, path, out, HD_NAME_MAX);
+  if (rc) return rc;
+  if (!out[0]) return sc_fail(c, n, path, "empty name");
+  for (const char *s = out; *s; s++)
+    if (!isalnum((unsigned char)*s) && *s != '_' && !strchr(extra, *s))
+      return sc_fail(c, n, path, "name '%s' may hold only letters, digits, '_'%s%s", out,
+                     *extra ? " and " : "", extra);
+  return 0;
+}
+
+/* Optional number under `key`, checked against lo (> lo when strict, else >= lo). */
+static int get_number(const sc *c, const hd_ynode *map, const char *path, const char *key,
+                      double lo, int strict, double *out) {
+  const hd_ynode *n = hd_ynode_get(map, key);
+  char kp[SC_PATH];
+  double v;
+  if (!n) return 0;
+  sub(kp, path, key);
+  int rc = as_number(c, n, kp, &v);
+  if (rc) return rc;
+  if (strict ? !(v > lo) : !(v >= lo))
+    return sc_fail(c, n, kp, "must be %s %g, got %g", strict ? ">" : ">=", lo, v);
+  *out = v;
+  return 0;
+}
+
+/* ---- lists and matrices -------------------------------------------------- */
+
+/* Reads a flat list of numbers or a list of equal-length lists of numbers
+ * into out (up to cap values; more are counted, not stored). *rows is 0 for a
+ * flat list, else the number of rows, and *cols their length. */
+static int as_numbers(const sc *c, const hd_ynode *n, const char *path, double *out, int cap,
+                      int *count, int *rows, int *cols) {
+  char d[64], ip[SC_PATH], jp[SC_PATH];
+  double v;
+  *count = *rows = *cols = 0;
+  if (n->kind != HD_YNODE_SEQ)
+    return sc_fail(c, n, path, "expected a list of numbers, got %s", describe(n, d, sizeof d));
+  int nested = n->n > 0 && n->item[0]->kind == HD_YNODE_SEQ;
+  for (int i = 0; i < n->n; i++) {
+    const hd_ynode *it = n->item[i];
+    subi(ip, path, i);
+    if (!nested) {
+      int rc = as_number(c, it, ip, &v);
+      if (rc) return rc;
+      if (*count < cap) out[*count] = v;
+      (*count)++;
+      continue;
+    }
+    if (it->kind != HD_YNODE_SEQ)
+      return sc_fail(c, it, ip, "expected a row (a list of numbers), got %s",
+                     describe(it, d, sizeof d));
+    if (i > 0 && it->n != *cols)
+      return sc_fail(c, it, ip, "row has %d entries, row 0 has %d", it->n, *cols);
+    *cols = it->n;
+    for (int j = 0; j < it->n; j++) {
+      subi(jp, ip, j);
+      int rc = as_number(c, it->item[j], jp, &v);
+      if (rc) return rc;
+      if (*count < cap) out[*count] = v;
+      (*count)++;
+    }
+  }
+  *rows = nested ? n->n : 0;
+  return 0;
+}
+
+static void shape_text(char *buf, size_t len, int count, int rows, int cols) {
+  if (rows) snprintf(buf, len, "a %dx%d nested list", rows, cols);
+  else snprintf(buf, len, "%d numbers", count);
+}
+
+/* Optional fixed-length vector under `key`. */
+static int get_vec(const sc *c, const hd_ynode *map, const char *path, const char *key, int len,
+                   double *out) {
+  const hd_ynode *n = hd_ynode_get(map, key);
+  char kp[SC_PATH], shape[64];
+  double v[36];
+  int count, rows, cols;
+  if (!n) return 0;
+  sub(kp, path, key);
+  int rc = as_numbers(c, n, kp, v, 36, &count, &rows, &cols);
+  if (rc) return rc;
+  if (rows || count != len) {
+    shape_text(shape, sizeof shape, count, rows, cols);
+    return sc_fail(c, n, kp, "expected a list of %d numbers, got %s", len, shape);
+  }
+  memcpy(out, v, (size_t)len * sizeof *v);
+  return 0;
+}
+
+/* A dim x dim matrix: `dim` numbers are its diagonal, dim*dim numbers it row
+ * by row, or a nested dim x dim list. The 3x3 inertia also takes six numbers
+ * (see get_inertia), which is why the caller may pass n6 == 1. */
+static int as_matrix(const sc *c, const hd_ynode *n, const char *path, int dim, int n6,
+                     double *out) {
+  double v[36];
+  char shape[64];
+  int count, rows, cols;
+  int rc = as_numbers(c, n, path, v, 36, &count, &rows, &cols);
+  if (rc) return rc;
+  memset(out, 0, (size_t)(dim * dim) * sizeof *out);
+  if (!rows && count == dim) {
+    for (int i = 0; i < dim; i++) out[i * dim + i] = v[i];
+  } else if (!rows && n6 && count == 6) {
+    out[0] = v[0], out[4] = v[1], out[8] = v[2];
+    out[1] = out[3] = v[3];
+    out[2] = out[6] = v[4];
+    out[5] = out[7] = v[5];
+  } else if ((!rows && count == dim * dim) || (rows == dim && cols == dim)) {
+    memcpy(out, v, (size_t)(dim * dim) * sizeof *v);
+  } else {
+    shape_text(shape, sizeof shape, count, rows, cols);
+    if (n6)
+      return sc_fail(c, n, path,
+                     "expected 3 numbers (diagonal), 6 (Ixx, Iyy, Izz, Ixy, Ixz, Iyz) or a 3x3 "
+                     "nested list, got %s", shape);
+    return sc_fail(c, n, path,
+                   "expected %d numbers (diagonal), %d (row-major) or a %dx%d nested list, got %s",
+                   dim, dim * dim, dim, dim, shape);
+  }
+  return 0;
+}
+
+/* Checks symmetry to SC_SYM_TOL and then makes it exact, so that later
+ * stages may rely on A == A^T bit for bit. */
+static int symmetrise(double *a, int dim) {
+  double big = 0.0;
+  for (int i = 0; i < dim * dim; i++) big = fmax(big, fabs(a[i]));
+  for (int i = 0; i < dim; i++)
+    for (int j = i + 1; j < dim; j++) {
+      if (fabs(a[i * dim + j] - a[j * dim + i]) > SC_SYM_TOL * big) return -1;
+      a[i * dim + j] = a[j * dim + i] = 0.5 * (a[i * dim + j] + a[j * dim + i]);
+    }
+  return 0;
+}
+
+static int is_spd3(const double *a) {
+  double l[9] = {0};
+  for (int j = 0; j < 3; j++) {
+    double d = a[j * 3 + j];
+    for (int k = 0; k < j; k++) d -= l[j * 3 + k] * l[j * 3 + k];
+    if (!(d > 0.0)) return 0;
+    l[j * 3 + j] = sqrt(d);
+    for (int i = j + 1; i < 3; i++) {
+      double s = a[i * 3 + j];
+      for (int k = 0; k < j; k++) s -= l[i * 3 + k] * l[j * 3 + k];
+      l[i * 3 + j] = s / l[j * 3 + j];
+    }
+  }
+  return 1;
+}
+
+static int get_inertia(const sc *c, const hd_ynode *body, const char *path, double *out) {
+  const hd_ynode *n = hd_ynode_get(body, "inertia");
+  char kp[SC_PATH];
+  sub(kp, path, "inertia");
+  int rc = as_matrix(c, n, kp, 3, 1, out);
+  if (rc) return rc;
+  if (symmetrise(out, 3) || !is_spd3(out))
+    return sc_fail(c, n, kp, "not symmetric positive definite");
+  return 0;
+}
+
+static int get_matrix6(const sc *c, const hd_ynode *map, const char *path, const char *key,
+                       double *out, const hd_ynode **at) {
+  const hd_ynode *n = hd_ynode_get(map, key);
+  char kp[SC_PATH];
+  *at = n;
+  if (!n) return 0;
+  sub(kp, path, key);
+  return as_matrix(c, n, kp, 6, 0, out);
+}
+
+/* ---- blocks -------------------------------------------------------------- */
+
+static int compile_simulation(const sc *c, const hd_ynode *root, hd_model *m) {
+  static const char *const keys[] = {"dt", "duration", "formulation", "platform",
+                                     "added_mass_probe_angle", NULL};
+  const hd_ynode *s = hd_ynode_get(root, "simulation");
+  const char *p = "simulation";
+  double probe = 0.2;
+  int rc;
+  if ((rc = check_map(c, s, p)) || (rc = check_keys(c, s, p, keys)) ||
+      (rc = require(c, s, p, "dt")) || (rc = require(c, s, p, "duration")) ||
+      (rc = get_number(c, s, p, "dt", 0.0, 1, &m->dt)) ||
+      (rc = get_number(c, s, p, "duration", 0.0, 0, &m->duration)) ||
+      (rc = get_number(c, s, p, "added_mass_probe_angle", 0.0, 1, &probe)))
+    return rc;
+  m->probe_angle = probe * SC_DEG;
+  const hd_ynode *f = hd_ynode_get(s, "formulation");
+  if (f) {
+    char text[32];
+    if ((rc = as_string(c, f, "simulation.formulation", text, sizeof text)) &&
+        f->kind != HD_YNODE_SCALAR)
+      return rc;
+    if (!rc && strcmp(text, "multibody") == 0) m->formulation = HD_MULTIBODY;
+    else if (!rc && strcmp(text, "single-body") == 0) m->formulation = HD_SINGLE_BODY;
+    else
+      return sc_fail(c, f, "simulation.formulation",
+                     "unknown formulation '%.40s' (expected multibody or single-body)", f->text);
+  }
+  return 0;
+}
+
+static int compile_environment(const sc *c, const hd_ynode *root, hd_model *m) {
+  static const char *const keys[] = {"rho", "g", "water_depth", NULL};
+  const hd_ynode *e = hd_ynode_get(root, "environment");
+  const char *p = "environment";
+  int rc;
+  if (!e) return 0;
+  if ((rc = check_map(c, e, p)) || (rc = check_keys(c, e, p, keys)) ||
+      (rc = get_number(c, e, p, "rho", 0.0, 1, &m->rho)) ||
+      (rc = get_number(c, e, p, "g", 0.0, 0, &m->g)) ||
+      (rc = get_number(c, e, p, "water_depth", 0.0, 1, &m->water_depth)))
+    return rc;
+  return 0;
+}
+
+static int compile_hydro(const sc *c, const hd_ynode *h, const char *path, hd_linear_hydro *out) {
+  static const char *const keys[] = {"reference_point", "stiffness", "added_mass",
+                                     "linear_damping", "quadratic_damping", "constant_force",
+                                     NULL};
+  const hd_ynode *am, *unused;
+  char kp[SC_PATH];
+  int rc;
+  if ((rc = check_map(c, h, path)) || (rc = check_keys(c, h, path, keys)) ||
+      (rc = get_vec(c, h, path, "reference_point", 3, out->ref)) ||
+      (rc = get_matrix6(c, h, path, "stiffness", out->C, &unused)) ||
+      (rc = get_matrix6(c, h, path, "added_mass", out->A, &am)) ||
+      (rc = get_matrix6(c, h, path, "linear_damping", out->B_lin, &unused)) ||
+      (rc = get_matrix6(c, h, path, "quadratic_damping", out->B_quad, &unused)) ||
+      (rc = get_vec(c, h, path, "constant_force", 6, out->F0)))
+    return rc;
+  if (!am) return 0;
+  sub(kp, path, "added_mass");
+  if (symmetrise(out->A, 6)) return sc_fail(c, am, kp, "not symmetric");
+  double a[36], w[6];
+  memcpy(a, out->A, sizeof a);
+  if (LAPACKE_dsyev(LAPACK_ROW_MAJOR, 'N', 'U', 6, a, 6, w) != 0)
+    return sc_fail(c, am, kp, "eigenvalue computation failed");
+  double big = fmax(fabs(w[0]), fabs(w[5]));
+  if (w[0] < -SC_SYM_TOL * big)
+    return sc_fail(c, am, kp, "not positive semi-definite (smallest eigenvalue %g)", w[0]);
+  for (int i = 0; i < 36; i++) out->has_added_mass |= out->A[i] != 0.0;
+  return 0;
+}
+
+static int compile_body(const sc *c, const hd_ynode *b, int i, hd_model *m) {
+  static const char *const keys[] = {"name", "mass", "center_of_mass", "inertia",
+                                     "initial_displacement", "initial_velocity", "hydro", NULL};
+  hd_body_def *d = &m->body[i];
+  char p[SC_PATH], kp[SC_PATH];
+  int rc;
+  subi(p, "bodies", i);
+  d->hydro = -1;
+  if ((rc = check_map(c, b, p)) || (rc = check_keys(c, b, p, keys)) ||
+      (rc = require(c, b, p, "name")) || (rc = require(c, b, p, "mass")) ||
+      (rc = require(c, b, p, "inertia")))
+    return rc;
+  const hd_ynode *name = hd_ynode_get(b, "name");
+  sub(kp, p, "name");
+  if ((rc = as_name(c, name, kp, "", d->name))) return rc;
+  if (strcmp(d->name, "world") == 0)
+    return sc_fail(c, name, kp, "'world' is reserved for the inertial frame");
+  for (int j = 0; j < i; j++)
+    if (strcmp(m->body[j].name, d->name) == 0)
+      return sc_fail(c, name, kp, "duplicate body name '%s' (also bodies[%d])", d->name, j);
+  if ((rc = get_number(c, b, p, "mass", 0.0, 1, &d->mass)) ||
+      (rc = get_vec(c, b, p, "center_of_mass", 3, d->com)) ||
+      (rc = get_inertia(c, b, p, d->inertia)) ||
+      (rc = get_vec(c, b, p, "initial_displacement", 6, d->disp0)) ||
+      (rc = get_vec(c, b, p, "initial_velocity", 6, d->vel0)))
+    return rc;
+  for (int k = 3; k < 6; k++) {
+    d->disp0[k] *= SC_DEG;
+    d->vel0[k] *= SC_DEG;
+  }
+  d->has_initial = hd_ynode_get(b, "initial_displacement") || hd_ynode_get(b, "initial_velocity");
+  const hd_ynode *h = hd_ynode_get(b, "hydro");
+  if (!h) return 0;
+  sub(kp, p, "hydro");
+  int k = m->nhydro;
+  if ((rc = compile_hydro(c, h, kp, &m->hydro[k]))) return rc;
+  m->hydro_body[k] = i;
+  d->hydro = k;
+  m->nhydro++;
+  return 0;
+}
+
+static int compile_bodies(const sc *c, const hd_ynode *root, hd_model *m) {
+  const hd_ynode *bs = hd_ynode_get(root, "bodies");
+  char d[64];
+  int nh = 0, rc;
+  if (bs->kind != HD_YNODE_SEQ)
+    return sc_fail(c, bs, "bodies", "expected a list of bodies, got %s", describe(bs, d, sizeof d));
+  if (bs->n < 1) return sc_fail(c, bs, "bodies", "a scene needs at least one body");
+  for (int i = 0; i < bs->n; i++) nh += hd_ynode_get(bs->item[i], "hydro") != NULL;
+  m->body = calloc((size_t)bs->n, sizeof *m->body);
+  m->hydro = calloc((size_t)(nh ? nh : 1), sizeof *m->hydro);
+  m->hydro_body = calloc((size_t)(nh ? nh : 1), sizeof *m->hydro_body);
+  if (!m->body || !m->hydro || !m->hydro_body) return sc_nomem(c);
+  m->nbody = bs->n;
+  for (int i = 0; i < bs->n; i++)
+    if ((rc = compile_body(c, bs->item[i], i, m))) return rc;
+  return 0;
+}
+
+static int body_ref(const sc *c, const hd_ynode *j, const char *path, const char *key,
+                    const hd_model *m, int *out) {
+  const hd_ynode *n = hd_ynode_get(j, key);
+  char kp[SC_PATH], name[HD_NAME_MAX];
+  sub(kp, path, key);
+  int rc = as_string(c, n, kp, name, sizeof name);
+  if (rc) return rc;
+  if (strcmp(name, "world") == 0) {
+    *out = HD_WORLD;
+    return 0;
+  }
+  *out = hd_model_body_index(m, name);
+  if (*out < 0) return sc_fail(c, n, kp, "no body named '%s'", name);
+  return 0;
+}
+
+static int compile_joint(const sc *c, const hd_ynode *j, int i, hd_model *m) {
+  static const char *const keys[] = {"name", "type", "body1", "body2", "anchor", "axis",
+                                     "stiffness", "damping", NULL};
+  static const char *const types[] = {"fixed", "hinge", "slider"};
+  hd_joint_def *d = &m->joint[i];
+  char p[SC_PATH], kp[SC_PATH], type[16];
+  int rc;
+  subi(p, "joints", i);
+  if ((rc = check_map(c, j, p)) || (rc = check_keys(c, j, p, keys)) ||
+      (rc = require(c, j, p, "type")) || (rc = require(c, j, p, "body1")) ||
+      (rc = require(c, j, p, "body2")))
+    return rc;
+  const hd_ynode *name = hd_ynode_get(j, "name");
+  sub(kp, p, "name");
+  if (name && (rc = as_name(c, name, kp, "", d->name))) return rc;
+  if (!name) snprintf(d->name, sizeof d->name, "joint%d", i + 1);
+  for (int k = 0; k < i; k++)
+    if (strcmp(m->joint[k].name, d->name) == 0)
+      return sc_fail(c, name ? name : j, name ? kp : p, "duplicate joint name '%s' (also joints[%d])",
+                     d->name, k);
+
+  const hd_ynode *t = hd_ynode_get(j, "type");
+  sub(kp, p, "type");
+  rc = as_string(c, t, kp, type, sizeof type);
+  if (rc && t->kind != HD_YNODE_SCALAR) return rc;
+  int ti = -1;
+  for (int k = 0; !rc && k < 3; k++)
+    if (strcmp(type, types[k]) == 0) ti = k;
+  if (ti < 0)
+    return sc_fail(c, t, kp, "unknown joint type '%.40s' (expected fixed, hinge or slider)",
+                   t->text);
+  d->type = (hd_joint_type)ti;
+  if (m->formulation == HD_SINGLE_BODY && d->type != HD_JOINT_FIXED)
+    return sc_fail(c, t, kp,
+                   "single-body formulation supports only fixed joints (joint '%s' is %s)",
+                   d->name, type);
+
+  if ((rc = body_ref(c, j, p, "body1", m, &d->body1)) ||
+      (rc = body_ref(c, j, p, "body2", m, &d->body2)))
+    return rc;
+  if (d->body1 == d->body2) {
+    sub(kp, p, "body2");
+    return sc_fail(c, hd_ynode_get(j, "body2"), kp, "body1 and body2 are the same ('%s')",
+                   hd_ynode_get(j, "body2")->text);
+  }
+  d->axis[2] = 1.0;
+  if ((rc = get_vec(c, j, p, "anchor", 3, d->anchor)) ||
+      (rc = get_vec(c, j, p, "axis", 3, d->axis)) ||
+      (rc = get_number(c, j, p, "stiffness", 0.0, 0, &d->stiffness)) ||
+      (rc = get_number(c, j, p, "damping", 0.0, 0, &d->damping)))
+    return rc;
+  double len = sqrt(d->axis[0] * d->axis[0] + d->axis[1] * d->axis[1] + d->axis[2] * d->axis[2]);
+  if (!(len > 1e-12)) {
+    sub(kp, p, "axis");
+    return sc_fail(c, hd_ynode_get(j, "axis"), kp, "axis must not be zero");
+  }
+  for (int k = 0; k < 3; k++) d->axis[k] /= len;
+  return 0;
+}
+
+static int compile_joints(const sc *c, const hd_ynode *root, hd_model *m) {
+  const hd_ynode *js = hd_ynode_get(root, "joints");
+  char d[64];
+  int rc;
+  if (!js) return 0;
+  if (js->kind != HD_YNODE_SEQ)
+    return sc_fail(c, js, "joints", "expected a list of joints, got %s", describe(js, d, sizeof d));
+  if (js->n == 0) return 0;
+  m->joint = calloc((size_t)js->n, sizeof *m->joint);
+  if (!m->joint) return sc_nomem(c);
+  m->njoint = js->n;
+  for (int i = 0; i < js->n; i++)
+    if ((rc = compile_joint(c, js->item[i], i, m))) return rc;
+  return 0;
+}
+
+/* ---- joint trees --------------------------------------------------------- */
+
+static int uf_find(int *parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+/* An initial state moves a whole joint tree rigidly, so a tree may carry one,
+ * given on one body, and a tree held by the world none. */
+static int check_trees(const sc *c, const hd_model *m) {
+  int n = m->nbody, rc = 0;
+  int *parent = malloc((size_t)n * sizeof *parent);
+  int *world = malloc((size_t)n * sizeof *world);   /* joint to world, or -1 */
+  int *first = malloc((size_t)n * sizeof *first);   /* body with the initial state, or -1 */
+  if (!parent || !world || !first) {
+    rc = sc_nomem(c);
+    goto done;
+  }
+  for (int i = 0; i < n; i++) parent[i] = i, world[i] = first[i] = -1;
+  for (int j = 0; j < m->njoint; j++) {
+    const hd_joint_def *jd = &m->joint[j];
+    if (jd->body1 >= 0 && jd->body2 >= 0)
+      parent[uf_find(parent, jd->body1)] = uf_find(parent, jd->body2);
+  }
+  for (int j = 0; j < m->njoint; j++) {
+    const hd_joint_def *jd = &m->joint[j];
+    int b = jd->body1 >= 0 ? jd->body1 : jd->body2;
+    int r = uf_find(parent, b);
+    if ((jd->body1 < 0 || jd->body2 < 0) && world[r] < 0) world[r] = j;
+  }
+  for (int i = 0; i < n && !rc; i++) {
+    if (!m->body[i].has_initial) continue;
+    const hd_ynode *b = c->bodies->item[i];
+    const char *key = hd_ynode_get(b, "initial_displacement") ? "initial_displacement"
+                                                              : "initial_velocity";
+    char p[SC_PATH], kp[SC_PATH];
+    subi(p, "bodies", i);
+    sub(kp, p, key);
+    int r = uf_find(parent, i);
+    if (world[r] >= 0)
+      rc = sc_fail(c, hd_ynode_get(b, key), kp,
+                   "body '%s' is in a joint tree held by the world (joint '%s'); it cannot "
+                   "have an initial displacement or velocity",
+                   m->body[i].name, m->joint[world[r]].name);
+    else if (first[r] >= 0)
+      rc = sc_fail(c, hd_ynode_get(b, key), kp,
+                   "body '%s' is in the same joint tree as body '%s', which already has an "
+                   "initial state; give it on one body of the tree only",
+                   m->body[i].name, m->body[first[r]].name);
+    else
+      first[r] = i;
+  }
+done:
+  free(parent);
+  free(world);
+  free(first);
+  return rc;
+}
+
+/* ---- outputs ------------------------------------------------------------- */
+
+static int compile_formats(const sc *c, const hd_ynode *f, hd_output_def *o) {
+  const char *p = "outputs.formats";
+  char ip[SC_PATH], text[8];
+  int one = f->kind == HD_YNODE_SCALAR, rc;
+  if (f->kind == HD_YNODE_MAP) return sc_fail(c, f, p, "expected out, csv or a list of them");
+  if (!one && f->n == 0) return sc_fail(c, f, p, "empty list (omit the key for the default [out])");
+  o->formats = 0;
+  for (int i = 0; i < (one ? 1 : f->n); i++) {
+    const hd_ynode *it = one ? f : f->item[i];
+    if (one) snprintf(ip, sizeof ip, "%s", p);
+    else subi(ip, p, i);
+    rc = as_string(c, it, ip, text, sizeof text);
+    if (rc && it->kind != HD_YNODE_SCALAR) return rc;
+    if (!rc && strcmp(text, "out") == 0) o->formats |= HD_FORMAT_OUT;
+    else if (!rc && strcmp(text, "csv") == 0) o->formats |= HD_FORMAT_CSV;
+    else return sc_fail(c, it, ip, "unknown format '%.40s' (expected out or csv)", it->text);
+  }
+  return 0;
+}
+
+static int compile_channels(const sc *c, const hd_ynode *ch, hd_output_def *o) {
+  const char *p = "outputs.channels";
+  char ip[SC_PATH], text[HD_NAME_MAX];
+  int one = ch->kind == HD_YNODE_SCALAR, n = one ? 1 : ch->n, rc;
+  if (ch->kind == HD_YNODE_MAP) return sc_fail(c, ch, p, "expected a list of channel names");
+  if (n == 0) return sc_fail(c, ch, p, "empty list (omit the key to write every channel)");
+  o->patterns = calloc((size_t)n, sizeof *o->patterns);
+  o->pattern_line = calloc((size_t)n, sizeof *o->pattern_line);
+  if (!o->patterns || !o->pattern_line) return sc_nomem(c);
+  for (int i = 0; i < n; i++) {
+    const hd_ynode *it = one ? ch : ch->item[i];
+    if (one) snprintf(ip, sizeof ip, "%s", p);
+    else subi(ip, p, i);
+    if ((rc = as_string(c, it, ip, text, sizeof text))) return rc;
+    if (!text[0]) return sc_fail(c, it, ip, "empty channel name");
+    size_t len = strlen(text) + 1;
+    o->patterns[i] = malloc(len);
+    if (!o->patterns[i]) return sc_nomem(c);
+    memcpy(o->patterns[i], text, len);
+    o->pattern_line[i] = it->line;
+    o->npattern = i + 1;
+  }
+  return 0;
+}
+
+static int compile_outputs(const sc *c, const hd_ynode *root, hd_model *m) {
+  static const char *const keys[] = {"file", "formats", "channels", "decimation", NULL};
+  const hd_ynode *o = hd_ynode_get(root, "outputs"), *n;
+  const char *p = "outputs";
+  double dec = 1.0;
+  int rc;
+  if (!o) return 0;
+  if ((rc = check_map(c, o, p)) || (rc = check_keys(c, o, p, keys))) return rc;
+  if ((n = hd_ynode_get(o, "file")) &&
+      (rc = as_string(c, n, "outputs.file", m->output.file, sizeof m->output.file)))
+    return rc;
+  if ((n = hd_ynode_get(o, "formats")) && (rc = compile_formats(c, n, &m->output))) return rc;
+  if ((n = hd_ynode_get(o, "channels")) && (rc = compile_channels(c, n, &m->output))) return rc;
+  if ((n = hd_ynode_get(o, "decimation"))) {
+    if ((rc = as_number(c, n, "outputs.decimation", &dec))) return rc;
+    if (dec != floor(dec) || fabs(dec) > 1e9)
+      return sc_fail(c, n, "outputs.decimation", "expected an integer, got %s", n->text);
+    if (dec < 1) return sc_fail(c, n, "outputs.decimation", "must be >= 1, got %g", dec);
+    m->output.decimation = (int)dec;
+  }
+  return 0;
+}
+
+/* ---- the scene ----------------------------------------------------------- */
+
+static int compile_header(const sc *c, const hd_ynode *root, const char *default_name,
+                          hd_model *m) {
+  const hd_ynode *n;
+  int rc;
+  if ((n = hd_ynode_get(root, "name"))) {
+    if ((rc = as_name(c, n, "name", ".-", m->name))) return rc;
+  } else {
+    /* The file stem need not be a valid name: adapt it rather than refuse it. */
+    size_t k = 0;
+    for (const char *s = default_name ? default_name : ""; *s && k + 1 < sizeof m->name; s++)
+      m->name[k++] = isalnum((unsigned char)*s) || strchr("_.-", *s) ? *s : '_';
+    m->name[k] = '\0';
+  }
+  if ((n = hd_ynode_get(root, "title")) &&
+      (rc = as_string(c, n, "title", m->title, sizeof m->title)))
+    return rc;
+  return 0;
+}
+
+static void set_defaults(hd_model *m) {
+  m->formulation = HD_MULTIBODY;
+  m->platform = -1;
+  m->probe_angle = 0.2 * SC_DEG;
+  m->rho = 1025.0;
+  m->g = 9.80665;
+  m->water_depth = 200.0;
+  m->output.decimation = 1;
+  m->output.formats = HD_FORMAT_OUT;
+}
+
+static int compile_platform(const sc *c, const hd_ynode *root, hd_model *m) {
+  const hd_ynode *p = hd_ynode_get(hd_ynode_get(root, "simulation"), "platform");
+  char name[HD_NAME_MAX];
+  if (!p) {
+    m->platform = m->nhydro ? m->hydro_body[0] : -1;
+    return 0;
+  }
+  int rc = as_string(c, p, "simulation.platform", name, sizeof name);
+  if (rc) return rc;
+  m->platform = hd_model_body_index(m, name);
+  if (m->platform < 0) return sc_fail(c, p, "simulation.platform", "no body named '%s'", name);
+  return 0;
+}
+
+int hd_scene_compile(const hd_ynode *root, const char *file, const char *default_name,
+                     hd_model *m, char *err, size_t errlen) {
+  static const char *const keys[] = {"name", "title", "simulation", "environment",
+                                     "bodies", "joints", "outputs", NULL};
+  sc c = {file ? file : "<scene>", err, errlen, NULL};
+  int rc;
+  if (!root || !m) {
+    if (err && errlen) snprintf(err, errlen, "%s: no scene", c.file);
+    return HD_EINVAL;
+  }
+  set_defaults(m);
+  if ((rc = check_map(&c, root, "(top level)")) || (rc = check_keys(&c, root, "", keys)) ||
+      (rc = require(&c, root, "", "simulation")) || (rc = require(&c, root, "", "bodies")) ||
+      (rc = compile_header(&c, root, default_name, m)) ||
+      (rc = compile_simulation(&c, root, m)) || (rc = compile_environment(&c, root, m)) ||
+      (rc = compile_bodies(&c, root, m)))
+    return rc;
+  c.bodies = hd_ynode_get(root, "bodies");
+  if ((rc = compile_platform(&c, root, m)) || (rc = compile_joints(&c, root, m)) ||
+      (rc = check_trees(&c, m)) || (rc = compile_outputs(&c, root, m)))
+    return rc;
+  return 0;
+}

@@ -1,0 +1,245 @@
+/* The single-body formulation: every group of bodies welded by fixed joints
+ * becomes one rigid body with the exact 6x6 mass matrix (M + A) about its
+ * composite centre of mass, integrated by CVODE with a quaternion
+ * orientation. The force modules still see every member body (their
+ * kinematics follow from the composite motion), so the forces are the same
+ * code as in the multibody path; only the integration differs. It is the
+ * reference the multibody (ODE) path is checked against.
+ *
+ * Per free cluster the CVODE state is [com(3), quat(4), vel(3), omega(3)],
+ * followed by the modules' continuous states. */
+#include <hydrode/hd_error.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bodies/spatial.h"
+#include "hydro/linear_hydro.h"
+#include "plugin/cvode_integrator.h"
+#include "plugin/sim_internal.h"
+
+#define NY_CLUSTER 13
+
+struct hd_single_body {
+  hd_sim *sim;
+  hd_clusters cl;
+  int nfree;
+  int *free_cluster;    /* cluster index of each integrated cluster */
+  int ny;
+  double *y, *ydot;
+  double *W;            /* 6 per body */
+  double *acc;          /* 6 per free cluster: CM and angular acceleration */
+  hd_body_state *bodies;
+  hd_cvode *cv;
+  long cmd_version;
+};
+
+static void fill_bodies(hd_single_body *sb, const double *y, hd_body_state *bodies) {
+  const hd_sim *s = sb->sim;
+  for (int c = 0; c < sb->cl.ncluster; c++)
+    if (sb->cl.cluster[c].grounded)
+      for (int k = 0; k < sb->cl.cluster[c].nmember; k++) {
+        int b = sb->cl.cluster[c].member[k];
+        bodies[b] = s->bs0[b];
+      }
+  for (int i = 0; i < sb->nfree; i++) {
+    const hd_cluster *c = &sb->cl.cluster[sb->free_cluster[i]];
+    const double *yc = y + NY_CLUSTER * i;
+    double q[4] = {yc[3], yc[4], yc[5], yc[6]};
+    hd_quat_normalize(q);
+    for (int k = 0; k < c->nmember; k++) {
+      int b = c->member[k];
+      hd_cluster_member_state(c, &s->m->body[b], yc, q, yc + 7, yc + 10, &bodies[b]);
+    }
+  }
+}
+
+/* Composite mass matrix (rigid + added, about the composite CM, inertial
+ * axes) and the composite wrench of cluster c. */
+static void assemble(const hd_single_body *sb, const hd_cluster *c, const double *yc,
+                     const hd_body_state *bodies, const double *W, double Mm[36], double f[6]) {
+  const hd_model *m = sb->sim->m;
+  double q[4] = {yc[3], yc[4], yc[5], yc[6]}, R[9], Iw[9];
+  hd_quat_normalize(q);
+  hd_quat_to_mat(q, R);
+  hd_mat3_rotate_inertia(R, c->inertia, Iw);
+  memset(Mm, 0, 36 * sizeof(double));
+  memset(f, 0, 6 * sizeof(double));
+  for (int i = 0; i < 3; i++) {
+    Mm[6 * i + i] = c->mass;
+    for (int j = 0; j < 3; j++) Mm[6 * (3 + i) + 3 + j] = Iw[3 * i + j];
+  }
+  for (int k = 0; k < c->nmember; k++) {
+    int b = c->member[k];
+    double d[3] = {bodies[b].com[0] - yc[0], bodies[b].com[1] - yc[1], bodies[b].com[2] - yc[2]};
+    double wc[6];
+    hd_wrench_transfer(W + 6 * b, d, wc);
+    for (int i = 0; i < 6; i++) f[i] += wc[i];
+    for (int h = 0; h < m->nhydro; h++) {
+      if (m->hydro_body[h] != b || !m->hydro[h].has_added_mass) continue;
+      double Ab[36], Ac[36];
+      hd_linear_hydro_added_mass(m, h, &bodies[b], Ab);
+      hd_mat6_transfer(Ab, d, Ac);
+      for (int i = 0; i < 36; i++) Mm[i] += Ac[i];
+    }
+  }
+  /* Gyroscopic moment of the rigid inertia: d(I w)/dt = I dw/dt + w x I w. */
+  double Iw_w[3], g[3];
+  hd_mat3_vec(Iw, yc + 10, Iw_w);
+  hd_cross(yc + 10, Iw_w, g);
+  for (int i = 0; i < 3; i++) f[3 + i] -= g[i];
+}
+
+static int rhs(double t, const double *y, double *ydot, void *user) {
+  hd_single_body *sb = user;
+  hd_sim *s = sb->sim;
+  const double *x = y + NY_CLUSTER * sb->nfree;
+  fill_bodies(sb, y, sb->bodies);
+  if (hd_sim_eval_forces(s, t, sb->bodies, x, sb->W, 0)) return -1;
+  for (int i = 0; i < sb->nfree; i++) {
+    const hd_cluster *c = &sb->cl.cluster[sb->free_cluster[i]];
+    const double *yc = y + NY_CLUSTER * i;
+    double *yd = ydot + NY_CLUSTER * i, Mm[36], f[6], a[6];
+    assemble(sb, c, yc, sb->bodies, sb->W, Mm, f);
+    for (int k = 0; k < 6; k++)
+      if (!isfinite(f[k])) return -1; /* let CVODE's step fail, named by the caller */
+    if (hd_spd_solve6(Mm, f, 6, a)) return -1;
+    double q[4] = {yc[3], yc[4], yc[5], yc[6]};
+    memcpy(yd, yc + 7, 3 * sizeof(double));
+    hd_quat_derivative(q, yc + 10, yd + 3);
+    memcpy(yd + 7, a, 6 * sizeof(double));
+    memcpy(sb->acc + 6 * i, a, 6 * sizeof(double));
+  }
+  if (s->nx > 0 && hd_sim_eval_derivatives(s, t, sb->bodies, x, ydot + NY_CLUSTER * sb->nfree))
+    return -1;
+  return 0;
+}
+
+static void load_state(hd_single_body *sb) {
+  const hd_sim *s = sb->sim;
+  for (int i = 0; i < sb->nfree; i++) {
+    const hd_cluster *c = &sb->cl.cluster[sb->free_cluster[i]];
+    double *yc = sb->y + NY_CLUSTER * i;
+    /* The members move rigidly together (checked when the model was loaded),
+     * so the first member gives the composite's motion. */
+    const hd_body_state *b = &s->bs[c->member[0]];
+    double r0[3], r[3];
+    for (int d = 0; d < 3; d++) r0[d] = c->com[d];
+    hd_body_state_point(b, r0, r);
+    double v[3];
+    hd_body_state_point_velocity(b, r, v);
+    memcpy(yc, r, 3 * sizeof(double));
+    memcpy(yc + 3, b->quat, 4 * sizeof(double));
+    memcpy(yc + 7, v, 3 * sizeof(double));
+    memcpy(yc + 10, b->omega, 3 * sizeof(double));
+  }
+  if (s->nx > 0) memcpy(sb->y + NY_CLUSTER * sb->nfree, s->x, sizeof(double) * (size_t)s->nx);
+}
+
+hd_single_body *hd_single_body_create(hd_sim *s, char *err, size_t errlen) {
+  hd_single_body *sb = calloc(1, sizeof *sb);
+  if (!sb) return NULL;
+  sb->sim = s;
+  if (hd_clusters_build(s->m, 1, &sb->cl)) goto nomem;
+  sb->free_cluster = malloc(sizeof(int) * (size_t)sb->cl.ncluster);
+  if (!sb->free_cluster) goto nomem;
+  for (int c = 0; c < sb->cl.ncluster; c++)
+    if (!sb->cl.cluster[c].grounded) sb->free_cluster[sb->nfree++] = c;
+  sb->ny = NY_CLUSTER * sb->nfree + s->nx;
+  int ny = sb->ny > 0 ? sb->ny : 1;
+  sb->y = calloc((size_t)ny, sizeof(double));
+  sb->ydot = calloc((size_t)ny, sizeof(double));
+  sb->W = calloc((size_t)s->m->nbody * 6, sizeof(double));
+  sb->acc = calloc((size_t)(sb->nfree ? sb->nfree : 1) * 6, sizeof(double));
+  sb->bodies = calloc((size_t)s->m->nbody, sizeof(hd_body_state));
+  if (!sb->y || !sb->ydot || !sb->W || !sb->acc || !sb->bodies) goto nomem;
+  load_state(sb);
+  if (sb->ny > 0) {
+    sb->cv = hd_cvode_create(sb->ny, sb->y, s->t, rhs, sb, 1e-10, 1e-10, err, errlen);
+    if (!sb->cv) {
+      hd_single_body_destroy(sb);
+      return NULL;
+    }
+  }
+  sb->cmd_version = s->cmd_version;
+  return sb;
+nomem:
+  if (err && errlen) snprintf(err, errlen, "out of memory (single-body formulation)");
+  hd_single_body_destroy(sb);
+  return NULL;
+}
+
+void hd_single_body_destroy(hd_single_body *sb) {
+  if (!sb) return;
+  hd_cvode_destroy(sb->cv);
+  hd_clusters_free(&sb->cl);
+  free(sb->free_cluster);
+  free(sb->y);
+  free(sb->ydot);
+  free(sb->W);
+  free(sb->acc);
+  free(sb->bodies);
+  free(sb);
+}
+
+int hd_single_body_reset(hd_sim *s) {
+  hd_single_body *sb = s->sb;
+  load_state(sb);
+  sb->cmd_version = s->cmd_version;
+  if (sb->cv && hd_cvode_reinit(sb->cv, s->t)) return hd_sim_fail(s, HD_ENUMERIC, "CVODE reinit failed");
+  return HD_OK;
+}
+
+int hd_single_body_step(hd_sim *s) {
+  hd_single_body *sb = s->sb;
+  const hd_model *m = s->m;
+  size_t n6 = (size_t)m->nbody * 6;
+  int rc = hd_sim_check_finite(s, s->bs, s->forces_version == s->cmd_version ? s->wrench_sum : NULL);
+  if (rc) return rc;
+  /* A changed command is a jump in the right-hand side: restart the
+   * multistep history there rather than integrate across it. */
+  if (sb->cv && sb->cmd_version != s->cmd_version) {
+    if (hd_cvode_reinit(sb->cv, s->t)) return hd_sim_fail(s, HD_ENUMERIC, "CVODE reinit failed");
+    sb->cmd_version = s->cmd_version;
+  }
+  if (sb->cv && hd_cvode_advance(sb->cv, s->t + m->dt)) {
+    fill_bodies(sb, sb->y, s->bs_tmp);
+    if (hd_sim_check_finite(s, s->bs_tmp, NULL)) return HD_ENUMERIC;
+    return hd_sim_fail(s, HD_ENUMERIC, "CVODE failed in the single-body formulation at t = %.6g s", s->t);
+  }
+  fill_bodies(sb, sb->y, s->bs_tmp);
+  rc = hd_sim_check_finite(s, s->bs_tmp, NULL);
+  if (rc) return rc;
+  memcpy(s->bs, s->bs_tmp, (size_t)m->nbody * sizeof(hd_body_state));
+  if (s->nx > 0) memcpy(s->x, sb->y + NY_CLUSTER * sb->nfree, sizeof(double) * (size_t)s->nx);
+  /* One more evaluation at the end point gives the applied wrench and the
+   * exact accelerations, from which the added-mass wrench is reported. */
+  if (sb->ny > 0 && rhs(s->t + m->dt, sb->y, sb->ydot, sb))
+    return hd_sim_fail(s, HD_ENUMERIC, "single-body right-hand side failed at t = %.6g s", s->t);
+  memcpy(s->wrench_total, sb->W, n6 * sizeof(double));
+  memset(s->wrench_added, 0, n6 * sizeof(double));
+  for (int i = 0; i < sb->nfree; i++) {
+    const hd_cluster *c = &sb->cl.cluster[sb->free_cluster[i]];
+    const double *a = sb->acc + 6 * i, *yc = sb->y + NY_CLUSTER * i;
+    for (int k = 0; k < c->nmember; k++) {
+      int b = c->member[k];
+      double d[3] = {s->bs[b].com[0] - yc[0], s->bs[b].com[1] - yc[1], s->bs[b].com[2] - yc[2]};
+      double axd[3], ab[6];
+      hd_cross(a + 3, d, axd);
+      for (int j = 0; j < 3; j++) {
+        ab[j] = a[j] + axd[j];
+        ab[3 + j] = a[3 + j];
+      }
+      for (int h = 0; h < m->nhydro; h++) {
+        if (m->hydro_body[h] != b || !m->hydro[h].has_added_mass) continue;
+        double A[36];
+        hd_linear_hydro_added_mass(m, h, &s->bs[b], A);
+        for (int r = 0; r < 6; r++)
+          for (int q = 0; q < 6; q++) s->wrench_added[6 * b + r] -= A[6 * r + q] * ab[q];
+      }
+      for (int r = 0; r < 6; r++) s->wrench_total[6 * b + r] += s->wrench_added[6 * b + r];
+    }
+  }
+  return HD_OK;
+}

@@ -1,0 +1,34 @@
+# Tests mirror the source: tests/<folder>/test_<file>.c tests <folder>/<file>.c.
+# Labels: unit (fast, no reference data), verify (against analytic or
+# published answers), long (excluded from CI's default set).
+find_package(cmocka CONFIG QUIET)
+if(NOT cmocka_FOUND)
+  message(FATAL_ERROR "hydrode's tests need cmocka: apt-get install libcmocka-dev")
+endif()
+
+set(HD_TEST_SCENES ${CMAKE_SOURCE_DIR}/tests/scenes)
+set(HD_SHIPPED_SCENES ${CMAKE_SOURCE_DIR}/scenes)
+
+function(hd_add_test name source labels)
+  add_executable(${name} ${source} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests)
+  target_link_libraries(${name} PRIVATE hydrode_static cmocka::cmocka)
+  target_compile_definitions(${name} PRIVATE
+    HD_TEST_SCENES="${HD_TEST_SCENES}" HD_SHIPPED_SCENES="${HD_SHIPPED_SCENES}"
+    HD_CLI="$<TARGET_FILE:hydrode_cli>" HD_BUILD_DIR="${CMAKE_BINARY_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT 900)
+endfunction()
+
+hd_add_test(test_spatial bodies/test_spatial.c unit)
+hd_add_test(test_composite bodies/test_composite.c unit)
+hd_add_test(test_scene plugin/test_scene.c unit)
+hd_add_test(test_channels plugin/test_channels.c unit)
+hd_add_test(test_output plugin/test_output.c unit)
+hd_add_test(test_api_null plugin/test_api_null.c unit)
+hd_add_test(test_substates plugin/test_substates.c verify)
+hd_add_test(test_decay plugin/test_decay.c verify)
+hd_add_test(test_added_mass plugin/test_added_mass.c verify)
+hd_add_test(test_single_body plugin/test_single_body.c verify)
+hd_add_test(test_cli app/test_cli.c unit)
+add_dependencies(test_cli hydrode_cli)

@@ -1,0 +1,337 @@
+/* tests/app/test_cli.c — the hydrode binary end to end: exit codes, messages,
+ * the files a run leaves behind (also when it fails numerically). */
+#define _POSIX_C_SOURCE 200809L
+
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <dirent.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#define MIN_BAD_SCENES 12
+#define UNSTABLE_DT 0.05   /* s, as in tests/scenes/unstable_negative_stiffness.yaml */
+#define UNSTABLE_BODY "box"
+
+typedef struct cli_result {
+  int code;     /* exit status, or -1 if the binary did not exit normally */
+  char *out;    /* captured stdout (NUL-terminated, never NULL) */
+  char *err;    /* captured stderr */
+} cli_result;
+
+static char *slurp(const char *path)
+{
+  FILE *f = fopen(path, "rb");
+  if (!f)
+    return calloc(1, 1);
+  fseek(f, 0, SEEK_END);
+  long n = ftell(f);
+  fseek(f, 0, SEEK_SET);
+  char *buf = malloc(n > 0 ? (size_t)n + 1 : 1);
+  size_t got = (buf && n > 0) ? fread(buf, 1, (size_t)n, f) : 0;
+  if (buf)
+    buf[got] = '\0';
+  fclose(f);
+  return buf;
+}
+
+static void tmpdir(char *buf, size_t len)
+{
+  snprintf(buf, len, "%s/test_cli_XXXXXX", HD_BUILD_DIR);
+  assert_non_null(mkdtemp(buf));
+}
+
+/* Runs `HD_CLI args` with both streams captured into files in `dir`. */
+static cli_result run_cli(const char *dir, const char *args)
+{
+  char cmd[8192], out[2048], err[2048];
+  snprintf(out, sizeof out, "%s/stdout.txt", dir);
+  snprintf(err, sizeof err, "%s/stderr.txt", dir);
+  snprintf(cmd, sizeof cmd, "'%s' %s >'%s' 2>'%s'", HD_CLI, args, out, err);
+  int st = system(cmd);
+  cli_result r;
+  r.code = (st != -1 && WIFEXITED(st)) ? WEXITSTATUS(st) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+static void result_free(cli_result *r)
+{
+  free(r->out);
+  free(r->err);
+}
+
+/* ---- (a) every malformed scene is rejected with the promised message ---- */
+
+static int ends_with(const char *s, const char *suffix)
+{
+  size_t n = strlen(s), m = strlen(suffix);
+  return n >= m && strcmp(s + n - m, suffix) == 0;
+}
+
+/* Checks one bad scene; returns the number of problems (printed). */
+static int check_bad_scene(const char *dir, const char *path)
+{
+  FILE *f = fopen(path, "r");
+  if (!f) {
+    print_error("%s: cannot open\n", path);
+    return 1;
+  }
+  char args[4096];
+  snprintf(args, sizeof args, "check '%s'", path);
+  cli_result r = run_cli(dir, args);
+  int problems = 0, nexpect = 0;
+  if (r.code != 1) {
+    print_error("%s: exit %d, expected 1\nstderr: %s\n", path, r.code, r.err);
+    problems++;
+  }
+  char line[2048];
+  /* The expectations are the comment block at the top of the file. */
+  while (fgets(line, sizeof line, f) && line[0] == '#') {
+    const char *tag = "# expect:";
+    if (strncmp(line, tag, strlen(tag)) != 0)
+      continue;
+    char *want = line + strlen(tag);
+    while (*want == ' ')
+      want++;
+    want[strcspn(want, "\r\n")] = '\0';
+    nexpect++;
+    if (!strstr(r.err, want)) {
+      print_error("%s: stderr lacks '%s'\nstderr: %s\n", path, want, r.err);
+      problems++;
+    }
+  }
+  if (nexpect == 0) {
+    print_error("%s: no '# expect:' line at the top\n", path);
+    problems++;
+  }
+  fclose(f);
+  result_free(&r);
+  return problems;
+}
+
+static void test_bad_scenes(void **state)
+{
+  (void)state;
+  char dir[2048];
+  tmpdir(dir, sizeof dir);
+  DIR *d = opendir(HD_TEST_SCENES "/bad");
+  assert_non_null(d);
+  int nfile = 0, problems = 0;
+  struct dirent *e;
+  while ((e = readdir(d)) != NULL) {
+    if (!ends_with(e->d_name, ".yaml"))
+      continue;
+    char path[4096];
+    snprintf(path, sizeof path, "%s/bad/%s", HD_TEST_SCENES, e->d_name);
+    problems += check_bad_scene(dir, path);
+    nfile++;
+  }
+  closedir(d);
+  if (nfile < MIN_BAD_SCENES)
+    print_error("only %d bad scenes, expected at least %d\n", nfile, MIN_BAD_SCENES);
+  assert_true(nfile >= MIN_BAD_SCENES);
+  assert_int_equal(problems, 0);
+}
+
+/* ---- (b) a normal run ---------------------------------------------------- */
+
+static void test_run_box_heave(void **state)
+{
+  (void)state;
+  char dir[2048], args[4096], path[4096];
+  tmpdir(dir, sizeof dir);
+  snprintf(args, sizeof args, "run '%s/box_heave.yaml' -o '%s/out'", HD_TEST_SCENES, dir);
+  cli_result r = run_cli(dir, args);
+  if (r.code != 0)
+    print_error("stderr: %s\n", r.err);
+  assert_int_equal(r.code, 0);
+  assert_non_null(strstr(r.err, "real-time factor"));
+  snprintf(path, sizeof path, "%s/out/box_heave.out", dir);
+  struct stat st;
+  assert_int_equal(stat(path, &st), 0);
+  assert_true(st.st_size > 0);
+  result_free(&r);
+
+  /* --csv adds the CSV file next to the .out. */
+  snprintf(args, sizeof args, "run '%s/box_heave.yaml' -o '%s/csv' --csv --quiet",
+           HD_TEST_SCENES, dir);
+  r = run_cli(dir, args);
+  if (r.code != 0)
+    print_error("stderr: %s\n", r.err);
+  assert_int_equal(r.code, 0);
+  snprintf(path, sizeof path, "%s/csv/box_heave.csv", dir);
+  assert_int_equal(stat(path, &st), 0);
+  snprintf(path, sizeof path, "%s/csv/box_heave.out", dir);
+  assert_int_equal(stat(path, &st), 0);
+  result_free(&r);
+}
+
+/* ---- (c) a bad override names its key ------------------------------------ */
+
+static void test_bad_override(void **state)
+{
+  (void)state;
+  char dir[2048], args[4096];
+  tmpdir(dir, sizeof dir);
+  /* run and check go through the same loader; both must name the key. */
+  const char *fmt[] = {"run '%s/box_heave.yaml' -o '%s' --set simulation.dt=-1",
+                       "check '%s/box_heave.yaml' --set simulation.dt=-1"};
+  for (int i = 0; i < 2; i++) {
+    snprintf(args, sizeof args, fmt[i], HD_TEST_SCENES, dir);
+    cli_result r = run_cli(dir, args);
+    if (r.code != 1 || !strstr(r.err, "simulation.dt"))
+      print_error("'%s': exit %d, stderr: %s\n", args, r.code, r.err);
+    assert_int_equal(r.code, 1);
+    assert_non_null(strstr(r.err, "simulation.dt"));
+    result_free(&r);
+  }
+}
+
+/* ---- (d) the channel list ------------------------------------------------ */
+
+static void test_channels(void **state)
+{
+  (void)state;
+  char dir[2048], args[4096];
+  tmpdir(dir, sizeof dir);
+  snprintf(args, sizeof args, "channels '%s/box_heave.yaml'", HD_TEST_SCENES);
+  cli_result r = run_cli(dir, args);
+  assert_int_equal(r.code, 0);
+  int found = 0;
+  for (char *line = strtok(r.out, "\n"); line; line = strtok(NULL, "\n"))
+    if (strstr(line, "PtfmHeave") && strstr(line, "(m)"))
+      found = 1;
+  if (!found)
+    print_error("stdout: %s\n", r.out);
+  assert_true(found);
+  result_free(&r);
+}
+
+/* ---- (e) a numerical failure keeps every computed row -------------------- */
+
+/* Reads the .out rows: returns the row count, the last row's time, and
+ * whether every value seen was finite. */
+static int read_out_rows(const char *path, double *t_last, int *all_finite, int *times_ok)
+{
+  FILE *f = fopen(path, "r");
+  if (!f)
+    return -1;
+  size_t cap = 0;
+  char *line = NULL;
+  int lineno = 0, rows = 0;
+  *all_finite = 1;
+  *times_ok = 1;
+  while (getline(&line, &cap, f) > 0) {
+    if (++lineno <= 8)
+      continue;  /* the header */
+    char *p = line, *end;
+    double t = strtod(p, &end);
+    if (end == p)
+      break;
+    if (fabs(t - rows * UNSTABLE_DT) > 1e-6 * (1.0 + t))
+      *times_ok = 0;
+    *t_last = t;
+    for (p = end; *p == '\t';) {
+      double v = strtod(p + 1, &end);
+      if (end == p + 1 || !isfinite(v))
+        *all_finite = 0;
+      p = end;
+    }
+    rows++;
+  }
+  free(line);
+  fclose(f);
+  return rows;
+}
+
+static void test_unstable_scene(void **state)
+{
+  (void)state;
+  char dir[2048], args[4096], path[4096];
+  tmpdir(dir, sizeof dir);
+  snprintf(args, sizeof args, "run '%s/unstable_negative_stiffness.yaml' -o '%s' --quiet",
+           HD_TEST_SCENES, dir);
+  cli_result r = run_cli(dir, args);
+  print_message("stderr: %s", r.err);
+  assert_int_equal(r.code, 2);
+  assert_non_null(strstr(r.err, "non-finite"));
+  assert_non_null(strstr(r.err, "'" UNSTABLE_BODY "'"));
+  assert_null(strstr(r.err, "real-time factor"));
+
+  const char *at = strstr(r.err, "t = ");
+  assert_non_null(at);
+  double t_fail = strtod(at + 4, NULL);
+  /* The growth rate makes it blow up after a few hundred seconds, well
+   * before the 5000 s duration. */
+  assert_true(t_fail > 1.0 && t_fail < 5000.0);
+
+  snprintf(path, sizeof path, "%s/unstable_negative_stiffness.out", dir);
+  double t_last = -1.0;
+  int finite = 0, times_ok = 0;
+  int rows = read_out_rows(path, &t_last, &finite, &times_ok);
+  assert_true(rows > 1);
+  assert_true(times_ok);
+  assert_int_equal(rows, (int)floor(t_last / UNSTABLE_DT + 0.5) + 1);
+  assert_true(fabs(t_fail - t_last) <= UNSTABLE_DT * (1.0 + 1e-6));
+  assert_true(finite);
+  result_free(&r);
+}
+
+/* ---- usage, version, unknown arguments ----------------------------------- */
+
+static void test_usage(void **state)
+{
+  (void)state;
+  char dir[2048];
+  tmpdir(dir, sizeof dir);
+  struct {
+    const char *args;
+    int code;
+    int in_stdout; /* 1: text on stdout, 0: on stderr */
+    const char *text;
+  } cases[] = {
+      {"", 0, 1, "usage:"},
+      {"--help", 0, 1, "usage:"},
+      {"-h", 0, 1, "usage:"},
+      {"--version", 0, 1, "hydrode 0.1.0"},
+      {"frobnicate x.yaml", 1, 0, "usage:"},
+      {"--bogus", 1, 0, "usage:"},
+      {"run", 1, 0, "usage:"},
+      {"check a.yaml --csv", 1, 0, "usage:"},
+      {"run a.yaml --nope", 1, 0, "usage:"},
+      {"run a.yaml -o", 1, 0, "usage:"},
+      {"check /nonexistent/scene.yaml", 1, 0, "hydrode: "},
+  };
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+    cli_result r = run_cli(dir, cases[i].args);
+    const char *text = cases[i].in_stdout ? r.out : r.err;
+    if (r.code != cases[i].code || !strstr(text, cases[i].text))
+      print_error("'%s': exit %d\nstdout: %s\nstderr: %s\n", cases[i].args, r.code, r.out, r.err);
+    assert_int_equal(r.code, cases[i].code);
+    assert_non_null(strstr(text, cases[i].text));
+    result_free(&r);
+  }
+}
+
+int main(void)
+{
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_usage),
+      cmocka_unit_test(test_bad_scenes),
+      cmocka_unit_test(test_run_box_heave),
+      cmocka_unit_test(test_bad_override),
+      cmocka_unit_test(test_channels),
+      cmocka_unit_test(test_unstable_scene),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,7 @@
+# expect: duplicate_key.yaml:6:3: simulation.dt: duplicate key (first given at line 4)
+simulation:
+  dt: 0.01
+  duration: 10
+  dt: 0.02
+bodies:
+  - {name: box, mass: 1000, inertia: [100, 100, 100]}

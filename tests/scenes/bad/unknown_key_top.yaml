@@ -1,0 +1,9 @@
+# expect: unknown_key_top.yaml:9:1: solver: unknown key
+# expect: (expected one of: name, title, simulation, environment, bodies, joints, outputs)
+simulation:
+  dt: 0.01
+  duration: 10
+bodies:
+  - {name: box, mass: 1000, inertia: [100, 100, 100]}
+# "solver" is not a scene key (the step method is chosen by simulation.formulation)
+solver: rk4
