@@ -13,8 +13,7 @@
 
 /* The model is const, so --csv travels as one more override; it goes first
  * so that an explicit --set outputs.formats=... on the command line wins. */
-static const char **with_csv(const app_args *a, int *n)
-{
+static const char **with_csv(const app_args *a, int *n) {
   const char **sets = malloc(((size_t)a->nset + 1) * sizeof *sets);
   if (!sets)
     return NULL;
@@ -29,16 +28,14 @@ static const char **with_csv(const app_args *a, int *n)
 
 /* The small tolerance keeps duration = n*dt from gaining an extra step to
  * floating-point noise in duration/dt. */
-static long step_total(const hd_model *m)
-{
+static long step_total(const hd_model *m) {
   if (!(m->dt > 0.0) || !(m->duration > 0.0))
     return 0;
   double n = ceil(m->duration / m->dt - 1e-9);
   return n > 0.0 ? (long)n : 0;
 }
 
-static int simulate(const app_args *a, const hd_model *m, hd_sim *sim, hd_writer *w)
-{
+static int simulate(const app_args *a, const hd_model *m, hd_sim *sim, hd_writer *w) {
   long nstep = step_total(m);
   app_progress bar;
   app_progress_begin(&bar, !a->quiet && isatty(STDERR_FILENO), (double)nstep * m->dt);
@@ -73,8 +70,7 @@ static int simulate(const app_args *a, const hd_model *m, hd_sim *sim, hd_writer
   return APP_EXIT_OK;
 }
 
-int app_run(const app_args *a)
-{
+int app_run(const app_args *a) {
   char err[2048];
   int nset = 0;
   const char **sets = with_csv(a, &nset);

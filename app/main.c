@@ -10,8 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static void usage(FILE *f)
-{
+static void usage(FILE *f) {
   fprintf(f,
           "usage: hydrode <command> SCENE [options]\n"
           "\n"
@@ -31,8 +30,7 @@ static void usage(FILE *f)
           "exit status: 0 ok, 1 bad input (scene, arguments, files), 2 numerical failure\n");
 }
 
-void app_report(const char *scene, const char *msg)
-{
+void app_report(const char *scene, const char *msg) {
   if (!msg)
     msg = "";
   size_t n = scene ? strlen(scene) : 0;
@@ -42,8 +40,7 @@ void app_report(const char *scene, const char *msg)
     fprintf(stderr, "hydrode: %s: %s\n", scene ? scene : "", msg);
 }
 
-static int bad_args(const char *what, const char *arg)
-{
+static int bad_args(const char *what, const char *arg) {
   fprintf(stderr, "hydrode: %s '%s'\n\n", what, arg);
   usage(stderr);
   return APP_EXIT_INPUT;
@@ -51,8 +48,7 @@ static int bad_args(const char *what, const char *arg)
 
 /* Option value either glued ("--set=k=v") or in the next argument. Returns
  * NULL when missing. */
-static const char *option_value(const char *arg, const char *name, int argc, char **argv, int *i)
-{
+static const char *option_value(const char *arg, const char *name, int argc, char **argv, int *i) {
   size_t n = strlen(name);
   if (arg[n] == '=')
     return arg + n + 1;
@@ -61,15 +57,13 @@ static const char *option_value(const char *arg, const char *name, int argc, cha
   return NULL;
 }
 
-static int is_option(const char *arg, const char *name)
-{
+static int is_option(const char *arg, const char *name) {
   size_t n = strlen(name);
   return strncmp(arg, name, n) == 0 && (arg[n] == '\0' || arg[n] == '=');
 }
 
 /* Parses argv[2..]; `is_run` unlocks the options only `run` takes. */
-static int parse(int argc, char **argv, int is_run, app_args *a)
-{
+static int parse(int argc, char **argv, int is_run, app_args *a) {
   for (int i = 2; i < argc; i++) {
     const char *arg = argv[i];
     const char *v;
@@ -104,8 +98,7 @@ static int parse(int argc, char **argv, int is_run, app_args *a)
 }
 
 /* Load and build: shared by check and channels. */
-static int open_scene(const app_args *a, hd_model **m, hd_sim **sim)
-{
+static int open_scene(const app_args *a, hd_model **m, hd_sim **sim) {
   char err[2048];
   *sim = NULL;
   *m = hd_model_load(a->scene, a->sets, a->nset, err, sizeof err);
@@ -123,8 +116,7 @@ static int open_scene(const app_args *a, hd_model **m, hd_sim **sim)
   return APP_EXIT_OK;
 }
 
-static int cmd_check(const app_args *a)
-{
+static int cmd_check(const app_args *a) {
   hd_model *m;
   hd_sim *sim;
   int code = open_scene(a, &m, &sim);
@@ -144,8 +136,7 @@ static int cmd_check(const app_args *a)
   return code;
 }
 
-static int cmd_channels(const app_args *a)
-{
+static int cmd_channels(const app_args *a) {
   hd_model *m;
   hd_sim *sim;
   int code = open_scene(a, &m, &sim);
@@ -175,8 +166,7 @@ static int cmd_channels(const app_args *a)
   return code;
 }
 
-int main(int argc, char **argv)
-{
+int main(int argc, char **argv) {
   if (argc < 2 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "--help") == 0) {
     usage(stdout);
     return APP_EXIT_OK;

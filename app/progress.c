@@ -10,16 +10,14 @@
 #define BAR_WIDTH 30
 #define REDRAW_INTERVAL 0.1 /* s of wall time between redraws */
 
-double app_wall_now(void)
-{
+double app_wall_now(void) {
   struct timespec ts;
   if (clock_gettime(CLOCK_MONOTONIC, &ts) != 0)
     return 0.0;
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-void app_progress_begin(app_progress *p, int enabled, double t_end)
-{
+void app_progress_begin(app_progress *p, int enabled, double t_end) {
   if (!p)
     return;
   p->enabled = enabled;
@@ -30,8 +28,7 @@ void app_progress_begin(app_progress *p, int enabled, double t_end)
   p->drawn = 0;
 }
 
-static void draw(app_progress *p, double t_sim, double now)
-{
+static void draw(app_progress *p, double t_sim, double now) {
   double frac = p->t_end > 0.0 ? t_sim / p->t_end : 1.0;
   if (frac < 0.0)
     frac = 0.0;
@@ -53,8 +50,7 @@ static void draw(app_progress *p, double t_sim, double now)
   p->drawn = 1;
 }
 
-void app_progress_update(app_progress *p, double t_sim)
-{
+void app_progress_update(app_progress *p, double t_sim) {
   if (!p || !p->enabled)
     return;
   double now = app_wall_now();
@@ -64,8 +60,7 @@ void app_progress_update(app_progress *p, double t_sim)
   draw(p, t_sim, now);
 }
 
-void app_progress_end(app_progress *p)
-{
+void app_progress_end(app_progress *p) {
   if (!p || !p->enabled || !p->drawn)
     return;
   fprintf(stderr, "\r\033[K");

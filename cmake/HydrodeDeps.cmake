@@ -25,7 +25,7 @@ if(NOT HD_ODE_PRECISION STREQUAL "dDOUBLE")
                       "(Debian's libode-dev is double precision: apt-get install libode-dev)")
 endif()
 
-find_package(SUNDIALS CONFIG QUIET COMPONENTS cvode nvecserial sunlinsoldense sunmatrixdense sunnonlinsolfixedpoint)
+find_package(SUNDIALS CONFIG QUIET COMPONENTS cvode nvecserial sunlinsoldense sunmatrixdense)
 if(NOT SUNDIALS_FOUND)
   message(FATAL_ERROR "hydrode needs SUNDIALS (CVODE): apt-get install libsundials-dev")
 endif()
@@ -35,5 +35,5 @@ add_library(hd_deps INTERFACE)
 target_link_libraries(hd_deps INTERFACE
   PkgConfig::ODE PkgConfig::YAML PkgConfig::LAPACKE PkgConfig::OPENBLAS
   SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
-  SUNDIALS::sunmatrixdense_shared SUNDIALS::sunnonlinsolfixedpoint_shared ${HD_LIBM})
+  SUNDIALS::sunmatrixdense_shared ${HD_LIBM})
 add_library(hd::deps ALIAS hd_deps)

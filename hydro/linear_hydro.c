@@ -18,12 +18,20 @@ void hd_linear_hydro_displacement(const hd_model *m, int h, const hd_body_state 
   hd_mat_to_rpy(s->R, xi + 3);
 }
 
-void hd_linear_hydro_added_mass(const hd_model *m, int h, const hd_body_state *s, double A_cm[36]) {
+void hd_linear_hydro_added_mass(const hd_model *m, int h, const hd_body_state *s,
+                                const double at[3], double A_at[36], double bias[6]) {
   const hd_linear_hydro *hy = &m->hydro[h];
-  double p[3], d[3];
+  double p[3], d[3], wd[3], c[6] = {0, 0, 0, 0, 0, 0}, Ac[6];
   ref_point_world(hy, s, p);
-  for (int k = 0; k < 3; k++) d[k] = p[k] - s->com[k];
-  hd_mat6_transfer(hy->A, d, A_cm);
+  for (int k = 0; k < 3; k++) d[k] = p[k] - at[k];
+  hd_mat6_transfer(hy->A, d, A_at);
+  hd_cross(s->omega, d, wd);
+  hd_cross(s->omega, wd, c);
+  for (int i = 0; i < 6; i++) {
+    Ac[i] = 0;
+    for (int j = 0; j < 3; j++) Ac[i] -= hy->A[6 * i + j] * c[j];
+  }
+  hd_wrench_transfer(Ac, d, bias);
 }
 
 static int compute(const void *self, const hd_model *m, double t, const hd_body_state *bodies,

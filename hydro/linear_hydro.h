@@ -14,8 +14,15 @@ extern const hd_force_ops hd_linear_hydro_ops;
 /* Displacement of hydro entry h's reference point: m and rad (roll, pitch, yaw). */
 void hd_linear_hydro_displacement(const hd_model *m, int h, const hd_body_state *s, double xi[6]);
 
-/* Added-mass matrix of hydro entry h transferred to its body's current CM
- * (6x6 row-major, inertial axes). */
-void hd_linear_hydro_added_mass(const hd_model *m, int h, const hd_body_state *s, double A_cm[36]);
+/* The added-mass wrench of hydro entry h is -A nu_dot, with nu = (velocity of
+ * the reference point, angular velocity) in the inertial frame and A constant
+ * there; its power is then exactly -d/dt(1/2 nu^T A nu), so no energy is
+ * made or lost. Seen at a point `at` moving rigidly with the body (its CM, or
+ * a cluster's CM) with acceleration a_at: nu_dot = T a_at + c, T = [I, -[d]x; 0, I],
+ * d = ref - at, c = (w x (w x d), 0). This gives A_at = T^T A T (6x6 row-major)
+ * and the velocity-dependent part bias = -T^T A c (force, moment about `at`),
+ * so that the wrench at `at` is -A_at a_at + bias. */
+void hd_linear_hydro_added_mass(const hd_model *m, int h, const hd_body_state *s,
+                                const double at[3], double A_at[36], double bias[6]);
 
 #endif

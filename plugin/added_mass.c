@@ -13,11 +13,21 @@
  * f = -A (u_new - u_old)/h exact solves
  *     (h I + A P) f = -A (u(W) - u_old),
  * and the real step is taken with W + f: the same as integrating (M + A),
- * couplings through joints included, stable for any A/M. P depends on the
- * configuration only through the bodies' orientations, so it is re-probed
- * when any body has turned more than model.probe_angle since the last probe. */
+ * couplings through joints included, stable for any A/M.
+ *
+ * How exact P must be: with A >> M an error d in P becomes an error of about
+ * d A/M in the acceleration, so P may not go stale. P depends only on the
+ * configuration (ODE's gyroscopic term is explicit, see ode_world.c), and a
+ * rigid rotation of the whole system rotates it: P_ij = Q_i Pb_ij Q_j^T with
+ * Q = diag(R, R) of bodies i and j. So P is kept in body axes (Pb) and rotated
+ * to the current orientations every step, which is exact while the bodies
+ * keep their relative configuration (fixed joints); it is re-probed when any
+ * body has turned relative to the first added-mass body by more than
+ * model.probe_angle, or moved relative to it by more than that angle times
+ * the system's size. */
 #include <hydrode/hd_error.h>
 #include <lapacke.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -30,6 +40,7 @@ struct hd_added_mass {
   int *body;       /* their indices */
   int n;           /* 6 nb */
   double *P;       /* n x n response, column-major (unit wrench -> velocity change) */
+  double *Pb;      /* the same in the bodies' own axes at the last probe, column-major */
   double *Msys;    /* n x n system matrix, column-major */
   double *A;       /* n x n added mass at the CMs, row-major */
   double *Ab;      /* 36 scratch */
@@ -37,7 +48,9 @@ struct hd_added_mass {
   double *W_probe; /* 6 per model body */
   double *scale;   /* n: probe magnitude per DOF */
   int *ipiv;
-  double *q_probe; /* 4 per model body: orientations at the last probe */
+  double *q_rel;   /* 4 per model body: orientation relative to the reference body at the probe */
+  double *r_rel;   /* 3 per model body: CM in the reference body's axes at the probe */
+  double size;     /* m, largest CM distance from the reference body at the probe (>= 1) */
   int valid;
   long nprobe;
 };
@@ -55,6 +68,7 @@ hd_added_mass *hd_added_mass_create(const hd_model *m) {
   int n = am->n = 6 * am->nb;
   size_t nn = (size_t)n * (size_t)n;
   am->P = calloc(nn, sizeof(double));
+  am->Pb = calloc(nn, sizeof(double));
   am->Msys = calloc(nn, sizeof(double));
   am->A = calloc(nn, sizeof(double));
   am->Ab = calloc(36, sizeof(double));
@@ -65,9 +79,10 @@ hd_added_mass *hd_added_mass_create(const hd_model *m) {
   am->scale = calloc((size_t)n, sizeof(double));
   am->ipiv = calloc((size_t)n, sizeof(int));
   am->W_probe = calloc((size_t)m->nbody * 6, sizeof(double));
-  am->q_probe = calloc((size_t)m->nbody * 4, sizeof(double));
-  if (!am->P || !am->Msys || !am->A || !am->Ab || !am->u_old || !am->u_base || !am->u ||
-      !am->rhs || !am->scale || !am->ipiv || !am->W_probe || !am->q_probe)
+  am->q_rel = calloc((size_t)m->nbody * 4, sizeof(double));
+  am->r_rel = calloc((size_t)m->nbody * 3, sizeof(double));
+  if (!am->P || !am->Pb || !am->q_rel || !am->r_rel || !am->Msys || !am->A || !am->Ab || !am->u_old || !am->u_base || !am->u ||
+      !am->rhs || !am->scale || !am->ipiv || !am->W_probe)
     goto fail;
   for (int i = 0; i < am->nb; i++) {
     const hd_body_def *bd = &m->body[am->body[i]];
@@ -89,6 +104,9 @@ void hd_added_mass_destroy(hd_added_mass *am) {
   if (!am) return;
   free(am->body);
   free(am->P);
+  free(am->Pb);
+  free(am->q_rel);
+  free(am->r_rel);
   free(am->Msys);
   free(am->A);
   free(am->Ab);
@@ -99,7 +117,6 @@ void hd_added_mass_destroy(hd_added_mass *am) {
   free(am->scale);
   free(am->ipiv);
   free(am->W_probe);
-  free(am->q_probe);
   free(am);
 }
 
@@ -113,11 +130,58 @@ static void read_velocities(const hd_added_mass *am, const hd_sim *s, double *u)
   for (int i = 0; i < am->nb; i++) hd_ode_world_get_velocity(s->ode, am->body[i], u + 6 * i);
 }
 
+/* Configuration of body b relative to the reference (first added-mass) body:
+ * relative orientation and CM position in the reference body's axes. */
+static void relative_config(const hd_added_mass *am, const hd_sim *s, int b, double q[4], double r[3]) {
+  const hd_body_state *ref = &s->bs[am->body[0]], *bb = &s->bs[b];
+  double Rt[9], Rrel[9], d[3];
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) Rt[3 * i + j] = ref->R[3 * j + i];
+  hd_mat3_mul(Rt, bb->R, Rrel);
+  hd_mat_to_quat(Rrel, q);
+  for (int k = 0; k < 3; k++) d[k] = bb->com[k] - ref->com[k];
+  hd_mat3t_vec(ref->R, d, r);
+}
+
 static int needs_probe(const hd_added_mass *am, const hd_sim *s) {
   if (!am->valid) return 1;
-  for (int b = 0; b < s->m->nbody; b++)
-    if (hd_quat_angle_between(s->bs[b].quat, am->q_probe + 4 * b) > s->m->probe_angle) return 1;
+  for (int b = 0; b < s->m->nbody; b++) {
+    double q[4], r[3];
+    relative_config(am, s, b, q, r);
+    if (hd_quat_angle_between(q, am->q_rel + 4 * b) > s->m->probe_angle) return 1;
+    double dr[3] = {r[0] - am->r_rel[3 * b], r[1] - am->r_rel[3 * b + 1], r[2] - am->r_rel[3 * b + 2]};
+    if (sqrt(hd_dot3(dr, dr)) > s->m->probe_angle * am->size) return 1;
+  }
   return 0;
+}
+
+/* P = Q Pb Q^T (to_world = 1) or Pb = Q^T P Q (0), block by 3x3 block. */
+static void rotate_response(hd_added_mass *am, const hd_sim *s, int to_world) {
+  int n = am->n, nblk = n / 3;
+  const double *src = to_world ? am->Pb : am->P;
+  double *dst = to_world ? am->P : am->Pb;
+  for (int bi = 0; bi < nblk; bi++)
+    for (int bj = 0; bj < nblk; bj++) {
+      const double *Ri = s->bs[am->body[bi / 2]].R, *Rj = s->bs[am->body[bj / 2]].R;
+      double B[9], T[9], O[9];
+      for (int a = 0; a < 3; a++)
+        for (int c = 0; c < 3; c++) B[3 * a + c] = src[(3 * bi + a) + (size_t)n * (3 * bj + c)];
+      if (to_world) {
+        double RjT[9];
+        for (int a = 0; a < 3; a++)
+          for (int c = 0; c < 3; c++) RjT[3 * a + c] = Rj[3 * c + a];
+        hd_mat3_mul(Ri, B, T);
+        hd_mat3_mul(T, RjT, O);
+      } else {
+        double RiT[9];
+        for (int a = 0; a < 3; a++)
+          for (int c = 0; c < 3; c++) RiT[3 * a + c] = Ri[3 * c + a];
+        hd_mat3_mul(RiT, B, T);
+        hd_mat3_mul(T, Rj, O);
+      }
+      for (int a = 0; a < 3; a++)
+        for (int c = 0; c < 3; c++) dst[(3 * bi + a) + (size_t)n * (3 * bj + c)] = O[3 * a + c];
+    }
 }
 
 static int probe(hd_added_mass *am, hd_sim *s, const double *W) {
@@ -130,22 +194,33 @@ static int probe(hd_added_mass *am, hd_sim *s, const double *W) {
     hd_ode_world_restore(s->ode);
     for (int i = 0; i < am->n; i++) am->P[i + (size_t)am->n * k] = (am->u[i] - am->u_base[i]) / am->scale[k];
   }
-  for (int b = 0; b < s->m->nbody; b++) memcpy(am->q_probe + 4 * b, s->bs[b].quat, 4 * sizeof(double));
+  rotate_response(am, s, 0);
+  am->size = 1.0;
+  for (int b = 0; b < s->m->nbody; b++) {
+    relative_config(am, s, b, am->q_rel + 4 * b, am->r_rel + 3 * b);
+    am->size = fmax(am->size, sqrt(hd_dot3(am->r_rel + 3 * b, am->r_rel + 3 * b)));
+  }
   am->valid = 1;
   am->nprobe++;
   return HD_OK;
 }
 
 /* Block-diagonal A at the CMs for the current state (one 6x6 per body, the
- * sum of its hydro entries). */
-static void assemble_added_mass(hd_added_mass *am, const hd_sim *s) {
+ * sum of its hydro entries) and the velocity-dependent part of the added-mass
+ * wrench (see hd_linear_hydro_added_mass), added to W and `added`. */
+static void assemble_added_mass(hd_added_mass *am, const hd_sim *s, double *W, double *added) {
   int n = am->n;
   memset(am->A, 0, sizeof(double) * (size_t)n * (size_t)n);
   for (int h = 0; h < s->m->nhydro; h++) {
     if (!s->m->hydro[h].has_added_mass) continue;
     int b = s->m->hydro_body[h], i = 0;
     while (am->body[i] != b) i++;
-    hd_linear_hydro_added_mass(s->m, h, &s->bs[b], am->Ab);
+    double bias[6];
+    hd_linear_hydro_added_mass(s->m, h, &s->bs[b], s->bs[b].com, am->Ab, bias);
+    for (int r = 0; r < 6; r++) {
+      W[6 * b + r] += bias[r];
+      added[6 * b + r] += bias[r];
+    }
     for (int r = 0; r < 6; r++)
       for (int c = 0; c < 6; c++) am->A[(size_t)(6 * i + r) * n + 6 * i + c] += am->Ab[6 * r + c];
   }
@@ -154,19 +229,22 @@ static void assemble_added_mass(hd_added_mass *am, const hd_sim *s) {
 int hd_added_mass_apply(hd_added_mass *am, hd_sim *s, double *W, double *added) {
   int n = am->n;
   double h = s->m->dt;
-  for (int i = 0; i < am->nb; i++) {
-    const hd_body_state *b = &s->bs[am->body[i]];
-    memcpy(am->u_old + 6 * i, b->vel, 3 * sizeof(double));
-    memcpy(am->u_old + 6 * i + 3, b->omega, 3 * sizeof(double));
-  }
+  /* The integrator's own velocities (they lead the reported state by half a
+   * step after the start-up kick, see sim_step.c). */
+  read_velocities(am, s, am->u_old);
+  memset(added, 0, sizeof(double) * (size_t)s->m->nbody * 6);
+  assemble_added_mass(am, s, W, added);
   hd_ode_world_save(s->ode);
   if (hd_ode_world_step(s->ode, W, h))
     return hd_sim_fail(s, HD_ENUMERIC, "ODE step failed in the added-mass probe at t = %.6g s", s->t);
   read_velocities(am, s, am->u_base);
   hd_ode_world_restore(s->ode);
-  if (needs_probe(am, s) && probe(am, s, W))
-    return hd_sim_fail(s, HD_ENUMERIC, "ODE step failed in the added-mass probe at t = %.6g s", s->t);
-  assemble_added_mass(am, s);
+  if (needs_probe(am, s)) {
+    if (probe(am, s, W))
+      return hd_sim_fail(s, HD_ENUMERIC, "ODE step failed in the added-mass probe at t = %.6g s", s->t);
+  } else {
+    rotate_response(am, s, 1);
+  }
   for (int r = 0; r < n; r++) {
     double acc = 0;
     for (int c = 0; c < n; c++) {
@@ -180,10 +258,9 @@ int hd_added_mass_apply(hd_added_mass *am, hd_sim *s, double *W, double *added) 
   lapack_int info = LAPACKE_dgesv_work(LAPACK_COL_MAJOR, n, 1, am->Msys, n, am->ipiv, am->rhs, n);
   if (info != 0)
     return hd_sim_fail(s, HD_ENUMERIC, "added-mass system is singular at t = %.6g s", s->t);
-  memset(added, 0, sizeof(double) * (size_t)s->m->nbody * 6);
   for (int i = 0; i < am->nb; i++)
     for (int c = 0; c < 6; c++) {
-      added[6 * am->body[i] + c] = am->rhs[6 * i + c];
+      added[6 * am->body[i] + c] += am->rhs[6 * i + c];
       W[6 * am->body[i] + c] += am->rhs[6 * i + c];
     }
   return HD_OK;

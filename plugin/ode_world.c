@@ -98,6 +98,10 @@ hd_ode_world *hd_ode_world_create(const hd_model *m, const hd_body_state *init, 
       return NULL;
     }
     dBodySetMass(w->body[b], &mass);
+    /* Explicit gyroscopic torque: ODE's implicit mode would make the step's
+     * response to a wrench depend on the angular velocity, and the added-mass
+     * probe needs a response that depends on the configuration only. */
+    dBodySetGyroscopicMode(w->body[b], 0);
     place_body(w->body[b], &init[b]);
   }
   for (int j = 0; j < m->njoint; j++) {
@@ -151,6 +155,11 @@ void hd_ode_world_get_velocity(const hd_ode_world *w, int b, double v[6]) {
     v[d] = l[d];
     v[3 + d] = a[d];
   }
+}
+
+void hd_ode_world_set_velocity(hd_ode_world *w, int b, const double v[6]) {
+  dBodySetLinearVel(w->body[b], v[0], v[1], v[2]);
+  dBodySetAngularVel(w->body[b], v[3], v[4], v[5]);
 }
 
 void hd_ode_world_save(hd_ode_world *w) {

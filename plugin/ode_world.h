@@ -22,6 +22,9 @@ void hd_ode_world_get_states(const hd_ode_world *w, hd_body_state *s);
 /* Linear and angular velocity of body b (6 doubles, CM, inertial). */
 void hd_ode_world_get_velocity(const hd_ode_world *w, int b, double v[6]);
 
+/* Set body b's linear and angular velocity (6 doubles, CM, inertial). */
+void hd_ode_world_set_velocity(hd_ode_world *w, int b, const double v[6]);
+
 /* Snapshot of every body's position, orientation and velocities; restore
  * puts them back bit for bit. */
 void hd_ode_world_save(hd_ode_world *w);

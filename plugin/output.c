@@ -33,8 +33,7 @@ struct hd_writer {
 /* Case-insensitive glob: '*' any run (also empty), '?' one character.
  * Iterative with a single backtrack point: a later '*' subsumes an earlier
  * one, so remembering only the last star is enough and stays linear-ish. */
-static int glob_match(const char *pat, const char *s)
-{
+static int glob_match(const char *pat, const char *s) {
   const char *star = NULL, *resume = NULL;
   while (*s) {
     if (*pat == '*') {
@@ -59,16 +58,14 @@ static int glob_match(const char *pat, const char *s)
 /* A channel is a duplicate for pattern i when an earlier pattern already
  * matched it: every earlier pattern added all its matches (or we would have
  * failed), so no bookkeeping array is needed and counting works with cap 0. */
-static int matched_earlier(const hd_output_def *o, int i, const char *name)
-{
+static int matched_earlier(const hd_output_def *o, int i, const char *name) {
   for (int k = 0; k < i; k++)
     if (o->patterns[k] && glob_match(o->patterns[k], name))
       return 1;
   return 0;
 }
 
-static void unknown_channel(const hd_model *m, int i, char *err, size_t errlen)
-{
+static void unknown_channel(const hd_model *m, int i, char *err, size_t errlen) {
   if (!err || errlen == 0)
     return;
   const char *file = m->scene_path[0] ? m->scene_path : m->name;
@@ -80,16 +77,14 @@ static void unknown_channel(const hd_model *m, int i, char *err, size_t errlen)
     snprintf(err, errlen, "%s: outputs.channels: unknown channel '%s'", file, pat);
 }
 
-static void set_err(char *err, size_t errlen, const char *msg)
-{
+static void set_err(char *err, size_t errlen, const char *msg) {
   if (err && errlen > 0)
     snprintf(err, errlen, "%s", msg);
 }
 
 /* Like snprintf: writes at most `cap` indices and returns the full count, so
  * a caller may pass (NULL, 0) first to size its buffer. */
-int hd_output_select(const hd_sim *sim, int *index, int cap, char *err, size_t errlen)
-{
+int hd_output_select(const hd_sim *sim, int *index, int cap, char *err, size_t errlen) {
   if (err && errlen > 0)
     err[0] = '\0';
   const hd_model *m = sim ? hd_sim_model(sim) : NULL;
@@ -135,8 +130,7 @@ int hd_output_select(const hd_sim *sim, int *index, int cap, char *err, size_t e
 /* ---- files -------------------------------------------------------------- */
 
 /* mkdir -p: create each missing component; an existing directory is fine. */
-static int make_dirs(const char *dir, char *err, size_t errlen)
-{
+static int make_dirs(const char *dir, char *err, size_t errlen) {
   char buf[HD_PATH_MAX];
   if (snprintf(buf, sizeof buf, "%s", dir) >= (int)sizeof buf) {
     if (err && errlen)
@@ -167,8 +161,7 @@ static int make_dirs(const char *dir, char *err, size_t errlen)
 }
 
 static FILE *open_file(const char *dir, const char *file, const char *ext, char *path,
-                       size_t pathlen, char *err, size_t errlen)
-{
+                       size_t pathlen, char *err, size_t errlen) {
   int len = dir ? snprintf(path, pathlen, "%s/%s.%s", dir, file, ext)
                 : snprintf(path, pathlen, "%s.%s", file, ext);
   if (len < 0 || (size_t)len >= pathlen) {
@@ -183,16 +176,14 @@ static FILE *open_file(const char *dir, const char *file, const char *ext, char 
 }
 
 /* OpenFAST writes unitless channels as "(-)". */
-static const char *unit_or_dash(const hd_sim *sim, int c)
-{
+static const char *unit_or_dash(const hd_sim *sim, int c) {
   const char *u = hd_sim_channel_unit(sim, c);
   return (u && u[0]) ? u : "-";
 }
 
 /* Month names are spelled out rather than taken from strftime("%b") so the
  * header does not depend on the process locale. */
-static void format_date(char *date, size_t dlen, char *clock, size_t clen)
-{
+static void format_date(char *date, size_t dlen, char *clock, size_t clen) {
   static const char *const mon[12] = {"Jan", "Feb", "Mar", "Apr", "May", "Jun",
                                       "Jul", "Aug", "Sep", "Oct", "Nov", "Dec"};
   time_t now = time(NULL);
@@ -206,8 +197,7 @@ static void format_date(char *date, size_t dlen, char *clock, size_t clen)
   snprintf(clock, clen, "%02d:%02d:%02d", tm.tm_hour, tm.tm_min, tm.tm_sec);
 }
 
-static int write_out_header(FILE *f, const hd_writer *w, const hd_sim *sim)
-{
+static int write_out_header(FILE *f, const hd_writer *w, const hd_sim *sim) {
   const hd_model *m = hd_sim_model(sim);
   char date[32], clock[16];
   format_date(date, sizeof date, clock, sizeof clock);
@@ -228,8 +218,7 @@ static int write_out_header(FILE *f, const hd_writer *w, const hd_sim *sim)
   return (fflush(f) != 0 || ferror(f)) ? HD_EIO : 0;
 }
 
-static int write_csv_header(FILE *f, const hd_writer *w, const hd_sim *sim)
-{
+static int write_csv_header(FILE *f, const hd_writer *w, const hd_sim *sim) {
   fprintf(f, "Time [s]");
   for (int i = 0; i < w->nsel; i++)
     fprintf(f, ",%s [%s]", hd_sim_channel_name(sim, w->index[i]), unit_or_dash(sim, w->index[i]));
@@ -237,8 +226,7 @@ static int write_csv_header(FILE *f, const hd_writer *w, const hd_sim *sim)
   return (fflush(f) != 0 || ferror(f)) ? HD_EIO : 0;
 }
 
-hd_writer *hd_writer_open(const hd_sim *sim, const char *dir, char *err, size_t errlen)
-{
+hd_writer *hd_writer_open(const hd_sim *sim, const char *dir, char *err, size_t errlen) {
   if (err && errlen > 0)
     err[0] = '\0';
   const hd_model *m = sim ? hd_sim_model(sim) : NULL;
@@ -300,8 +288,7 @@ fail:
 
 /* Time gets ten significant digits so multiples of steps like 0.0125 s stay
  * exact for runs up to 1e6 s; channel values keep seven, as OpenFAST's ES. */
-static int write_out_row(FILE *f, const hd_writer *w, const hd_sim *sim)
-{
+static int write_out_row(FILE *f, const hd_writer *w, const hd_sim *sim) {
   fprintf(f, "%.9E", hd_sim_time(sim));
   for (int i = 0; i < w->nsel; i++)
     fprintf(f, "\t%.6E", hd_sim_channel_value(sim, w->index[i]));
@@ -309,8 +296,7 @@ static int write_out_row(FILE *f, const hd_writer *w, const hd_sim *sim)
   return (fflush(f) != 0 || ferror(f)) ? HD_EIO : 0;
 }
 
-static int write_csv_row(FILE *f, const hd_writer *w, const hd_sim *sim)
-{
+static int write_csv_row(FILE *f, const hd_writer *w, const hd_sim *sim) {
   fprintf(f, "%.9g", hd_sim_time(sim));
   for (int i = 0; i < w->nsel; i++)
     fprintf(f, ",%.9g", hd_sim_channel_value(sim, w->index[i]));
@@ -318,8 +304,7 @@ static int write_csv_row(FILE *f, const hd_writer *w, const hd_sim *sim)
   return (fflush(f) != 0 || ferror(f)) ? HD_EIO : 0;
 }
 
-int hd_writer_write(hd_writer *w, const hd_sim *sim)
-{
+int hd_writer_write(hd_writer *w, const hd_sim *sim) {
   if (!w || !sim)
     return HD_EINVAL;
   if (hd_sim_step_count(sim) % w->decimation != 0)
@@ -332,8 +317,7 @@ int hd_writer_write(hd_writer *w, const hd_sim *sim)
   return rc;
 }
 
-const char *hd_writer_path(const hd_writer *w)
-{
+const char *hd_writer_path(const hd_writer *w) {
   if (!w)
     return "";
   if (w->out)
@@ -343,8 +327,7 @@ const char *hd_writer_path(const hd_writer *w)
   return "";
 }
 
-int hd_writer_close(hd_writer *w)
-{
+int hd_writer_close(hd_writer *w) {
   if (!w)
     return 0;
   int rc = 0;

@@ -12,6 +12,12 @@
 
 #include "hydrode/hd_error.h"
 
+/* The choice tables below are listed in enum order. */
+_Static_assert(HD_MULTIBODY == 0 && HD_SINGLE_BODY == 1, "formulation table order");
+_Static_assert(HD_JOINT_FIXED == 0 && HD_JOINT_HINGE == 1 && HD_JOINT_SLIDER == 2,
+               "joint type table order");
+_Static_assert(HD_FORMAT_OUT == 1 << 0 && HD_FORMAT_CSV == 1 << 1, "format table order");
+
 #define SC_PATH 256
 #define SC_DEG (3.14159265358979323846 / 180.0)
 /* Relative tolerance for "symmetric" and "positive semi-definite": matrices
@@ -31,6 +37,9 @@ static int sc_fail(const sc *c, const hd_ynode *at, const char *path, const char
   va_start(ap, fmt);
   vsnprintf(what, sizeof what, fmt, ap);
   va_end(ap);
+  /* Quoted scene text may hold line breaks; messages stay on one line. */
+  for (char *s = what; *s; s++)
+    if ((unsigned char)*s < 0x20) *s = ' ';
   if (c->err && c->errlen)
     snprintf(c->err, c->errlen, "%s:%d:%d: %s: %s%s", c->file, at->line, at->col, path, what,
              at->from_set ? " (value from --set)" : "");
@@ -42,12 +51,15 @@ static int sc_nomem(const sc *c) {
   return HD_ENOMEM;
 }
 
+/* Key paths are short ("bodies[3].hydro.added_mass"); one that does not fit
+ * is cut, which only shortens a message. */
 static void sub(char *out, const char *parent, const char *key) {
-  snprintf(out, SC_PATH, "%s%s%s", parent, *parent ? "." : "", key);
+  if (snprintf(out, SC_PATH, "%s%s%s", parent, *parent ? "." : "", key) >= SC_PATH)
+    out[SC_PATH - 1] = '\0';
 }
 
 static void subi(char *out, const char *parent, int i) {
-  snprintf(out, SC_PATH, "%s[%d]", parent, i);
+  if (snprintf(out, SC_PATH, "%s[%d]", parent, i) >= SC_PATH) out[SC_PATH - 1] = '\0';
 }
 
 /* Short description of a node for "expected X, got Y" messages. */
@@ -144,6 +156,21 @@ static int as_name(const sc *c, const hd_ynode *n, const char *path, const char 
   return 0;
 }
 
+/* Position of the scalar's text in `choices` (NULL-terminated); `expected`
+ * lists them for the message. */
+static int as_choice(const sc *c, const hd_ynode *n, const char *path, const char *what,
+                     const char *const *choices, const char *expected, int *out) {
+  char d[64];
+  if (n->kind != HD_YNODE_SCALAR)
+    return sc_fail(c, n, path, "expected %s, got %s", expected, describe(n, d, sizeof d));
+  for (int i = 0; choices[i]; i++)
+    if (strcmp(n->text, choices[i]) == 0) {
+      *out = i;
+      return 0;
+    }
+  return sc_fail(c, n, path, "unknown %s '%.40s' (expected %s)", what, n->text, expected);
+}
+
 /* Optional number under `key`, checked against lo (> lo when strict, else >= lo). */
 static int get_number(const sc *c, const hd_ynode *map, const char *path, const char *key,
                       double lo, int strict, double *out) {
@@ -187,7 +214,8 @@ static int as_numbers(const sc *c, const hd_ynode *n, const char *path, double *
       return sc_fail(c, it, ip, "expected a row (a list of numbers), got %s",
                      describe(it, d, sizeof d));
     if (i > 0 && it->n != *cols)
-      return sc_fail(c, it, ip, "row has %d entries, row 0 has %d", it->n, *cols);
+      return sc_fail(c, it, ip, "row has %d entr%s, row 0 has %d", it->n,
+                     it->n == 1 ? "y" : "ies", *cols);
     *cols = it->n;
     for (int j = 0; j < it->n; j++) {
       subi(jp, ip, j);
@@ -225,10 +253,11 @@ static int get_vec(const sc *c, const hd_ynode *map, const char *path, const cha
   return 0;
 }
 
-/* A dim x dim matrix: `dim` numbers are its diagonal, dim*dim numbers it row
- * by row, or a nested dim x dim list. The 3x3 inertia also takes six numbers
- * (see get_inertia), which is why the caller may pass n6 == 1. */
-static int as_matrix(const sc *c, const hd_ynode *n, const char *path, int dim, int n6,
+/* A dim x dim matrix: `dim` numbers are its diagonal, or a nested dim x dim
+ * list. A 6x6 also takes 36 numbers row by row; the 3x3 inertia (inertia = 1)
+ * takes six numbers [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] instead, the common way to
+ * write it, and never nine, which a reader would confuse with those. */
+static int as_matrix(const sc *c, const hd_ynode *n, const char *path, int dim, int inertia,
                      double *out) {
   double v[36];
   char shape[64];
@@ -238,16 +267,16 @@ static int as_matrix(const sc *c, const hd_ynode *n, const char *path, int dim, 
   memset(out, 0, (size_t)(dim * dim) * sizeof *out);
   if (!rows && count == dim) {
     for (int i = 0; i < dim; i++) out[i * dim + i] = v[i];
-  } else if (!rows && n6 && count == 6) {
+  } else if (!rows && inertia && count == 6) {
     out[0] = v[0], out[4] = v[1], out[8] = v[2];
     out[1] = out[3] = v[3];
     out[2] = out[6] = v[4];
     out[5] = out[7] = v[5];
-  } else if ((!rows && count == dim * dim) || (rows == dim && cols == dim)) {
+  } else if ((!rows && !inertia && count == dim * dim) || (rows == dim && cols == dim)) {
     memcpy(out, v, (size_t)(dim * dim) * sizeof *v);
   } else {
     shape_text(shape, sizeof shape, count, rows, cols);
-    if (n6)
+    if (inertia)
       return sc_fail(c, n, path,
                      "expected 3 numbers (diagonal), 6 (Ixx, Iyy, Izz, Ixy, Ixz, Iyz) or a 3x3 "
                      "nested list, got %s", shape);
@@ -324,18 +353,14 @@ static int compile_simulation(const sc *c, const hd_ynode *root, hd_model *m) {
       (rc = get_number(c, s, p, "added_mass_probe_angle", 0.0, 1, &probe)))
     return rc;
   m->probe_angle = probe * SC_DEG;
+  /* Listed in hd_formulation order. */
+  static const char *const forms[] = {"multibody", "single-body", NULL};
   const hd_ynode *f = hd_ynode_get(s, "formulation");
-  if (f) {
-    char text[32];
-    if ((rc = as_string(c, f, "simulation.formulation", text, sizeof text)) &&
-        f->kind != HD_YNODE_SCALAR)
-      return rc;
-    if (!rc && strcmp(text, "multibody") == 0) m->formulation = HD_MULTIBODY;
-    else if (!rc && strcmp(text, "single-body") == 0) m->formulation = HD_SINGLE_BODY;
-    else
-      return sc_fail(c, f, "simulation.formulation",
-                     "unknown formulation '%.40s' (expected multibody or single-body)", f->text);
-  }
+  int form = HD_MULTIBODY;
+  if (f && (rc = as_choice(c, f, "simulation.formulation", "formulation", forms,
+                           "multibody or single-body", &form)))
+    return rc;
+  m->formulation = (hd_formulation)form;
   return 0;
 }
 
@@ -461,9 +486,10 @@ static int body_ref(const sc *c, const hd_ynode *j, const char *path, const char
 static int compile_joint(const sc *c, const hd_ynode *j, int i, hd_model *m) {
   static const char *const keys[] = {"name", "type", "body1", "body2", "anchor", "axis",
                                      "stiffness", "damping", NULL};
-  static const char *const types[] = {"fixed", "hinge", "slider"};
+  /* Listed in hd_joint_type order. */
+  static const char *const types[] = {"fixed", "hinge", "slider", NULL};
   hd_joint_def *d = &m->joint[i];
-  char p[SC_PATH], kp[SC_PATH], type[16];
+  char p[SC_PATH], kp[SC_PATH];
   int rc;
   subi(p, "joints", i);
   if ((rc = check_map(c, j, p)) || (rc = check_keys(c, j, p, keys)) ||
@@ -480,20 +506,14 @@ static int compile_joint(const sc *c, const hd_ynode *j, int i, hd_model *m) {
                      d->name, k);
 
   const hd_ynode *t = hd_ynode_get(j, "type");
+  int ti;
   sub(kp, p, "type");
-  rc = as_string(c, t, kp, type, sizeof type);
-  if (rc && t->kind != HD_YNODE_SCALAR) return rc;
-  int ti = -1;
-  for (int k = 0; !rc && k < 3; k++)
-    if (strcmp(type, types[k]) == 0) ti = k;
-  if (ti < 0)
-    return sc_fail(c, t, kp, "unknown joint type '%.40s' (expected fixed, hinge or slider)",
-                   t->text);
+  if ((rc = as_choice(c, t, kp, "joint type", types, "fixed, hinge or slider", &ti))) return rc;
   d->type = (hd_joint_type)ti;
   if (m->formulation == HD_SINGLE_BODY && d->type != HD_JOINT_FIXED)
     return sc_fail(c, t, kp,
                    "single-body formulation supports only fixed joints (joint '%s' is %s)",
-                   d->name, type);
+                   d->name, types[ti]);
 
   if ((rc = body_ref(c, j, p, "body1", m, &d->body1)) ||
       (rc = body_ref(c, j, p, "body2", m, &d->body2)))
@@ -596,21 +616,20 @@ done:
 /* ---- outputs ------------------------------------------------------------- */
 
 static int compile_formats(const sc *c, const hd_ynode *f, hd_output_def *o) {
+  /* Position i is format bit 1 << i (hd_format). */
+  static const char *const names[] = {"out", "csv", NULL};
   const char *p = "outputs.formats";
-  char ip[SC_PATH], text[8];
-  int one = f->kind == HD_YNODE_SCALAR, rc;
+  char ip[SC_PATH];
+  int one = f->kind == HD_YNODE_SCALAR, rc, k;
   if (f->kind == HD_YNODE_MAP) return sc_fail(c, f, p, "expected out, csv or a list of them");
   if (!one && f->n == 0) return sc_fail(c, f, p, "empty list (omit the key for the default [out])");
   o->formats = 0;
   for (int i = 0; i < (one ? 1 : f->n); i++) {
-    const hd_ynode *it = one ? f : f->item[i];
     if (one) snprintf(ip, sizeof ip, "%s", p);
     else subi(ip, p, i);
-    rc = as_string(c, it, ip, text, sizeof text);
-    if (rc && it->kind != HD_YNODE_SCALAR) return rc;
-    if (!rc && strcmp(text, "out") == 0) o->formats |= HD_FORMAT_OUT;
-    else if (!rc && strcmp(text, "csv") == 0) o->formats |= HD_FORMAT_CSV;
-    else return sc_fail(c, it, ip, "unknown format '%.40s' (expected out or csv)", it->text);
+    if ((rc = as_choice(c, one ? f : f->item[i], ip, "format", names, "out or csv", &k)))
+      return rc;
+    o->formats |= 1 << k;
   }
   return 0;
 }

@@ -17,6 +17,7 @@
  * parser and the override parser can each put their own prefix in front. */
 typedef struct yb_status {
   char msg[512];
+  char where[64]; /* " (started at line L, column C)" for syntax errors, else "" */
   int line;
   int col;
 } yb_status;
@@ -104,6 +105,11 @@ static int yb_next(yb *b, yaml_event_t *ev) {
   yb_fail(b->st, (int)p->problem_mark.line + 1, (int)p->problem_mark.column + 1,
           "YAML syntax error: %s%s%s", p->problem ? p->problem : "malformed text",
           p->context ? " " : "", p->context ? p->context : "");
+  /* libyaml notices an unclosed bracket only where the text goes wrong, often
+   * lines later; the context mark says where the construct began. */
+  if (p->context)
+    snprintf(b->st->where, sizeof b->st->where, " (started at line %d, column %d)",
+             (int)p->context_mark.line + 1, (int)p->context_mark.column + 1);
   return HD_ESCENE;
 }
 
@@ -246,7 +252,7 @@ static int yb_parse(const char *text, size_t len, hd_ynode **root, yb_status *st
 
 hd_ynode *hd_yaml_parse(const char *text, size_t len, const char *file, char *err,
                         size_t errlen) {
-  yb_status st = {"", 1, 1};
+  yb_status st = {"", "", 1, 1};
   hd_ynode *root = NULL;
   if (!file) file = "<scene>";
   if (!text) {
@@ -259,7 +265,7 @@ hd_ynode *hd_yaml_parse(const char *text, size_t len, const char *file, char *er
     rc = HD_ESCENE;
   }
   if (rc) {
-    if (err && errlen) snprintf(err, errlen, "%s:%d:%d: %s", file, st.line, st.col, st.msg);
+    if (err && errlen) snprintf(err, errlen, "%s:%d:%d: %s%s", file, st.line, st.col, st.msg, st.where);
     return NULL;
   }
   return root;
@@ -279,7 +285,12 @@ static int ov_fail(const ov *o, const char *fmt, ...) {
   va_start(ap, fmt);
   vsnprintf(what, sizeof what, fmt, ap);
   va_end(ap);
-  if (o->err && o->errlen) snprintf(o->err, o->errlen, "--set '%s': %s", o->text, what);
+  if (o->err && o->errlen) {
+    snprintf(o->err, o->errlen, "--set '%s': %s", o->text, what);
+    /* an argument may hold line breaks; messages stay on one line */
+    for (char *s = o->err; *s; s++)
+      if ((unsigned char)*s < 0x20) *s = ' ';
+  }
   return HD_ESCENE;
 }
 
@@ -442,11 +453,11 @@ int hd_yaml_override(hd_ynode *root, const char *text, char *err, size_t errlen)
   if (*p == '.' || *p == '[') return ov_fail(&o, "the key path must start with a key name");
   if (end[-1] == '.') return ov_fail(&o, "empty path component");
 
-  yb_status st = {"", 1, 1};
+  yb_status st = {"", "", 1, 1};
   hd_ynode *value = NULL;
   const char *v = eq + 1;
   int rc = yb_parse(v, strlen(v), &value, &st);
-  if (rc) return ov_fail(&o, "value: %s (column %d)", st.msg, st.col);
+  if (rc) return ov_fail(&o, "value: %s", st.msg);
   if (!value) {
     value = scalar_new("", 0, 1, 1);
     if (!value) return ov_fail(&o, "out of memory");

@@ -112,10 +112,11 @@ hd_sim *hd_sim_create(const hd_model *m, char *err, size_t errlen) {
   s->acc = calloc(nb * 6, sizeof(double));
   s->wrench_sum = calloc(nb * 6, sizeof(double));
   s->wrench_scratch = calloc(nb * 6, sizeof(double));
+  s->wrench_kick = calloc(nb * 6, sizeof(double));
   s->wrench_added = calloc(nb * 6, sizeof(double));
   s->wrench_total = calloc(nb * 6, sizeof(double));
   s->cmd = calloc(nb * 6, sizeof(double));
-  if (!s->bs || !s->bs_prev || !s->bs0 || !s->bs_tmp || !s->acc || !s->wrench_sum || !s->wrench_scratch ||
+  if (!s->bs || !s->bs_prev || !s->bs0 || !s->bs_tmp || !s->acc || !s->wrench_sum || !s->wrench_scratch || !s->wrench_kick ||
       !s->wrench_added || !s->wrench_total || !s->cmd) {
     set_err(err, errlen, "out of memory");
     hd_sim_destroy(s);
@@ -156,6 +157,7 @@ void hd_sim_destroy(hd_sim *s) {
   free(s->acc);
   free(s->wrench_sum);
   free(s->wrench_scratch);
+  free(s->wrench_kick);
   free(s->wrench_added);
   free(s->wrench_total);
   free(s->cmd);
@@ -299,4 +301,9 @@ int hd_sim_body_wrench(const hd_sim *s, int b, double w[6]) {
   if (!s || !w || b < 0 || b >= s->m->nbody) return HD_EINVAL;
   memcpy(w, s->wrench_total + 6 * b, 6 * sizeof(double));
   return HD_OK;
+}
+
+const double *hd_sim_continuous_states(const hd_sim *s, int *n) {
+  if (n) *n = s ? s->nx : 0;
+  return s && s->nx > 0 ? s->x : NULL;
 }

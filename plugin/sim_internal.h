@@ -42,6 +42,7 @@ struct hd_sim {
   hd_module *mod;
   double *wrench_sum;      /* 6 per body: sum of the modules (scratch) */
   double *wrench_scratch;  /* 6 per body: one module's wrench while summing */
+  double *wrench_kick;     /* 6 per body: scratch of the start-up half-step kick */
   double *wrench_added;    /* 6 per body: implicit added-mass wrench of the last step (at CM) */
   double *wrench_total;    /* 6 per body: everything applied in the last step (at CM) */
   double *cmd;             /* 6 per body: commanded wrench about the frame origin */

@@ -55,6 +55,38 @@ int hd_sim_backend_reset(hd_sim *s) {
   return HD_OK;
 }
 
+/* ODE's step is semi-implicit (symplectic) Euler: v+ = v + h a(x), x+ = x + h v+.
+ * Read with v at half steps it is the leapfrog (Stormer-Verlet) scheme, whose
+ * positions are second-order accurate, but only if the first velocity is
+ * v(-h/2) rather than v(0); started from v(0) the whole history keeps an O(h)
+ * phase lag. So the first step after create/reset begins with a half-step kick
+ * v(-h/2) = v(0) - (h/2) a(0), where a(0) is measured by one trial step with
+ * the full constrained response (added mass included). */
+static int half_step_kick(hd_sim *s, const double *W) {
+  size_t n6 = (size_t)s->m->nbody * 6;
+  double *Wk = s->wrench_kick;
+  memcpy(Wk, W, n6 * sizeof(double));
+  if (s->am) {
+    int rc = hd_added_mass_apply(s->am, s, Wk, s->wrench_added);
+    if (rc) return rc;
+  }
+  hd_ode_world_save(s->ode);
+  if (hd_ode_world_step(s->ode, Wk, s->m->dt))
+    return hd_sim_fail(s, HD_ENUMERIC, "ODE step failed at t = %.6g s", s->t);
+  for (int b = 0; b < s->m->nbody; b++) hd_ode_world_get_velocity(s->ode, b, Wk + 6 * b);
+  hd_ode_world_restore(s->ode);
+  for (int b = 0; b < s->m->nbody; b++) {
+    const hd_body_state *bs = &s->bs[b];
+    double v[6];
+    for (int d = 0; d < 3; d++) {
+      v[d] = bs->vel[d] - 0.5 * (Wk[6 * b + d] - bs->vel[d]);
+      v[3 + d] = bs->omega[d] - 0.5 * (Wk[6 * b + 3 + d] - bs->omega[d]);
+    }
+    hd_ode_world_set_velocity(s->ode, b, v);
+  }
+  return HD_OK;
+}
+
 int hd_sim_step_multibody(hd_sim *s) {
   size_t n6 = (size_t)s->m->nbody * 6;
   double *W = s->wrench_total;
@@ -67,6 +99,7 @@ int hd_sim_step_multibody(hd_sim *s) {
     return rc;
   rc = hd_sim_check_finite(s, s->bs, W);
   if (rc) return rc;
+  if (s->nstep == 0 && (rc = half_step_kick(s, W))) return rc;
   if (s->am) {
     rc = hd_added_mass_apply(s->am, s, W, s->wrench_added);
     if (rc) return rc;
@@ -105,6 +138,10 @@ static void update_accelerations(hd_sim *s) {
 
 int hd_sim_record_forces(hd_sim *s) {
   int rc = hd_sim_eval_forces(s, s->t, s->bs, s->x, s->wrench_sum, 1);
+  if (rc) return rc;
+  /* A state can still be finite while its forces have overflowed: that step
+   * has failed too, and its row must not be published. */
+  rc = hd_sim_check_finite(s, s->bs, s->wrench_sum);
   if (rc) return rc;
   s->forces_version = s->cmd_version;
   hd_channels_update(s->ch, s);

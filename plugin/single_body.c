@@ -78,10 +78,10 @@ static void assemble(const hd_single_body *sb, const hd_cluster *c, const double
     for (int i = 0; i < 6; i++) f[i] += wc[i];
     for (int h = 0; h < m->nhydro; h++) {
       if (m->hydro_body[h] != b || !m->hydro[h].has_added_mass) continue;
-      double Ab[36], Ac[36];
-      hd_linear_hydro_added_mass(m, h, &bodies[b], Ab);
-      hd_mat6_transfer(Ab, d, Ac);
+      double Ac[36], bias[6];
+      hd_linear_hydro_added_mass(m, h, &bodies[b], yc, Ac, bias);
       for (int i = 0; i < 36; i++) Mm[i] += Ac[i];
+      for (int i = 0; i < 6; i++) f[i] += bias[i];
     }
   }
   /* Gyroscopic moment of the rigid inertia: d(I w)/dt = I dw/dt + w x I w. */
@@ -225,18 +225,23 @@ int hd_single_body_step(hd_sim *s) {
     for (int k = 0; k < c->nmember; k++) {
       int b = c->member[k];
       double d[3] = {s->bs[b].com[0] - yc[0], s->bs[b].com[1] - yc[1], s->bs[b].com[2] - yc[2]};
-      double axd[3], ab[6];
+      /* The member CM's full acceleration, centripetal part included. */
+      double axd[3], wd[3], wwd[3], ab[6];
       hd_cross(a + 3, d, axd);
+      hd_cross(yc + 10, d, wd);
+      hd_cross(yc + 10, wd, wwd);
       for (int j = 0; j < 3; j++) {
-        ab[j] = a[j] + axd[j];
+        ab[j] = a[j] + axd[j] + wwd[j];
         ab[3 + j] = a[3 + j];
       }
       for (int h = 0; h < m->nhydro; h++) {
         if (m->hydro_body[h] != b || !m->hydro[h].has_added_mass) continue;
-        double A[36];
-        hd_linear_hydro_added_mass(m, h, &s->bs[b], A);
-        for (int r = 0; r < 6; r++)
+        double A[36], bias[6];
+        hd_linear_hydro_added_mass(m, h, &s->bs[b], s->bs[b].com, A, bias);
+        for (int r = 0; r < 6; r++) {
+          s->wrench_added[6 * b + r] += bias[r];
           for (int q = 0; q < 6; q++) s->wrench_added[6 * b + r] -= A[6 * r + q] * ab[q];
+        }
       }
       for (int r = 0; r < 6; r++) s->wrench_total[6 * b + r] += s->wrench_added[6 * b + r];
     }

@@ -1,7 +1,10 @@
 /* Continuous states of the force modules in the multibody path: integrated
- * by CVODE across each body step, with the bodies' kinematics interpolated
- * between the two ends of the step (positions and velocities linearly, the
- * orientation by normalised quaternion interpolation). */
+ * by CVODE across each body step, with the bodies' positions interpolated
+ * between the two ends of the step (linearly; the orientation by normalised
+ * quaternion interpolation). The velocity is held at the step's own value:
+ * in ODE's leapfrog form (see sim_step.c) the velocity after a step is the
+ * one that carried the positions across it, v(t + h/2), so it is the
+ * midpoint value, second-order accurate over the step. */
 #include <hydrode/hd_error.h>
 #include <stdlib.h>
 #include <string.h>
@@ -26,8 +29,8 @@ static void interpolate(const hd_sim *s, double a, hd_body_state *out) {
     hd_quat_to_mat(o->quat, o->R);
     for (int d = 0; d < 3; d++) {
       o->com[d] = (1 - a) * p->com[d] + a * q->com[d];
-      o->vel[d] = (1 - a) * p->vel[d] + a * q->vel[d];
-      o->omega[d] = (1 - a) * p->omega[d] + a * q->omega[d];
+      o->vel[d] = q->vel[d];
+      o->omega[d] = q->omega[d];
     }
     double rc[3];
     hd_mat3_vec(o->R, s->m->body[b].com, rc);
@@ -51,7 +54,11 @@ hd_substates *hd_substates_create(hd_sim *s, char *err, size_t errlen) {
   if (!sub) return NULL;
   sub->sim = s;
   sub->t0 = sub->t1 = s->t;
-  sub->cv = hd_cvode_create(s->nx, s->x, s->t, rhs, sub, 1e-8, 1e-10, err, errlen);
+  /* Tight tolerances: the right-hand side steps at every body step (the
+   * velocity is piecewise constant), so CVODE's local errors add up over the
+   * steps; at 1e-8 they showed as a floor in the convergence test
+   * (tests/plugin/test_substates.c), at 1e-12 they do not. */
+  sub->cv = hd_cvode_create(s->nx, s->x, s->t, rhs, sub, 1e-12, 1e-14, err, errlen);
   if (!sub->cv) {
     free(sub);
     return NULL;

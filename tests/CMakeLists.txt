@@ -5,6 +5,12 @@ find_package(cmocka CONFIG QUIET)
 if(NOT cmocka_FOUND)
   message(FATAL_ERROR "hydrode's tests need cmocka: apt-get install libcmocka-dev")
 endif()
+# Debian 12's cmocka config sets variables but no imported target.
+if(NOT TARGET cmocka::cmocka)
+  add_library(cmocka::cmocka UNKNOWN IMPORTED)
+  set_target_properties(cmocka::cmocka PROPERTIES IMPORTED_LOCATION "${CMOCKA_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${CMOCKA_INCLUDE_DIR}")
+endif()
 
 set(HD_TEST_SCENES ${CMAKE_SOURCE_DIR}/tests/scenes)
 set(HD_SHIPPED_SCENES ${CMAKE_SOURCE_DIR}/scenes)

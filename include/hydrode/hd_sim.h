@@ -68,6 +68,10 @@ const hd_body_state *hd_sim_body_state(const hd_sim *sim, int body);
 /* Displacement of body b's frame: surge, sway, heave (m), roll, pitch, yaw (rad). */
 int hd_sim_body_displacement(const hd_sim *sim, int body, double disp[6]);
 
+/* The force modules' continuous states (e.g. radiation states), in module
+ * order; *n receives their count. NULL when there are none. */
+const double *hd_sim_continuous_states(const hd_sim *sim, int *n);
+
 /* Total wrench that the force modules put on body b during the last step
  * (force N, moment about the CM N m, inertial), added mass included. */
 int hd_sim_body_wrench(const hd_sim *sim, int body, double wrench[6]);

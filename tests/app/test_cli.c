@@ -27,8 +27,7 @@ typedef struct cli_result {
   char *err;    /* captured stderr */
 } cli_result;
 
-static char *slurp(const char *path)
-{
+static char *slurp(const char *path) {
   FILE *f = fopen(path, "rb");
   if (!f)
     return calloc(1, 1);
@@ -43,15 +42,21 @@ static char *slurp(const char *path)
   return buf;
 }
 
-static void tmpdir(char *buf, size_t len)
-{
+static void tmpdir(char *buf, size_t len) {
   snprintf(buf, len, "%s/test_cli_XXXXXX", HD_BUILD_DIR);
   assert_non_null(mkdtemp(buf));
 }
 
+/* Removes a test's scratch directory; only reached when the test passed, so
+ * a failing test leaves its files behind for inspection. */
+static void rmtree(const char *dir) {
+  char cmd[4200];
+  snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+  assert_int_equal(system(cmd), 0);
+}
+
 /* Runs `HD_CLI args` with both streams captured into files in `dir`. */
-static cli_result run_cli(const char *dir, const char *args)
-{
+static cli_result run_cli(const char *dir, const char *args) {
   char cmd[8192], out[2048], err[2048];
   snprintf(out, sizeof out, "%s/stdout.txt", dir);
   snprintf(err, sizeof err, "%s/stderr.txt", dir);
@@ -64,23 +69,20 @@ static cli_result run_cli(const char *dir, const char *args)
   return r;
 }
 
-static void result_free(cli_result *r)
-{
+static void result_free(cli_result *r) {
   free(r->out);
   free(r->err);
 }
 
 /* ---- (a) every malformed scene is rejected with the promised message ---- */
 
-static int ends_with(const char *s, const char *suffix)
-{
+static int ends_with(const char *s, const char *suffix) {
   size_t n = strlen(s), m = strlen(suffix);
   return n >= m && strcmp(s + n - m, suffix) == 0;
 }
 
 /* Checks one bad scene; returns the number of problems (printed). */
-static int check_bad_scene(const char *dir, const char *path)
-{
+static int check_bad_scene(const char *dir, const char *path) {
   FILE *f = fopen(path, "r");
   if (!f) {
     print_error("%s: cannot open\n", path);
@@ -119,8 +121,7 @@ static int check_bad_scene(const char *dir, const char *path)
   return problems;
 }
 
-static void test_bad_scenes(void **state)
-{
+static void test_bad_scenes(void **state) {
   (void)state;
   char dir[2048];
   tmpdir(dir, sizeof dir);
@@ -141,12 +142,12 @@ static void test_bad_scenes(void **state)
     print_error("only %d bad scenes, expected at least %d\n", nfile, MIN_BAD_SCENES);
   assert_true(nfile >= MIN_BAD_SCENES);
   assert_int_equal(problems, 0);
+  rmtree(dir);
 }
 
 /* ---- (b) a normal run ---------------------------------------------------- */
 
-static void test_run_box_heave(void **state)
-{
+static void test_run_box_heave(void **state) {
   (void)state;
   char dir[2048], args[4096], path[4096];
   tmpdir(dir, sizeof dir);
@@ -174,12 +175,12 @@ static void test_run_box_heave(void **state)
   snprintf(path, sizeof path, "%s/csv/box_heave.out", dir);
   assert_int_equal(stat(path, &st), 0);
   result_free(&r);
+  rmtree(dir);
 }
 
 /* ---- (c) a bad override names its key ------------------------------------ */
 
-static void test_bad_override(void **state)
-{
+static void test_bad_override(void **state) {
   (void)state;
   char dir[2048], args[4096];
   tmpdir(dir, sizeof dir);
@@ -195,12 +196,12 @@ static void test_bad_override(void **state)
     assert_non_null(strstr(r.err, "simulation.dt"));
     result_free(&r);
   }
+  rmtree(dir);
 }
 
 /* ---- (d) the channel list ------------------------------------------------ */
 
-static void test_channels(void **state)
-{
+static void test_channels(void **state) {
   (void)state;
   char dir[2048], args[4096];
   tmpdir(dir, sizeof dir);
@@ -215,14 +216,14 @@ static void test_channels(void **state)
     print_error("stdout: %s\n", r.out);
   assert_true(found);
   result_free(&r);
+  rmtree(dir);
 }
 
 /* ---- (e) a numerical failure keeps every computed row -------------------- */
 
 /* Reads the .out rows: returns the row count, the last row's time, and
  * whether every value seen was finite. */
-static int read_out_rows(const char *path, double *t_last, int *all_finite, int *times_ok)
-{
+static int read_out_rows(const char *path, double *t_last, int *all_finite, int *times_ok) {
   FILE *f = fopen(path, "r");
   if (!f)
     return -1;
@@ -241,10 +242,13 @@ static int read_out_rows(const char *path, double *t_last, int *all_finite, int 
     if (fabs(t - rows * UNSTABLE_DT) > 1e-6 * (1.0 + t))
       *times_ok = 0;
     *t_last = t;
-    for (p = end; *p == '\t';) {
+    int col = 1;
+    for (p = end; *p == '\t'; col++) {
       double v = strtod(p + 1, &end);
-      if (end == p + 1 || !isfinite(v))
+      if ((end == p + 1 || !isfinite(v)) && *all_finite) {
+        print_error("%s: first non-finite value at t = %g, column %d\n", path, t, col + 1);
         *all_finite = 0;
+      }
       p = end;
     }
     rows++;
@@ -254,8 +258,7 @@ static int read_out_rows(const char *path, double *t_last, int *all_finite, int 
   return rows;
 }
 
-static void test_unstable_scene(void **state)
-{
+static void test_unstable_scene(void **state) {
   (void)state;
   char dir[2048], args[4096], path[4096];
   tmpdir(dir, sizeof dir);
@@ -285,12 +288,12 @@ static void test_unstable_scene(void **state)
   assert_true(fabs(t_fail - t_last) <= UNSTABLE_DT * (1.0 + 1e-6));
   assert_true(finite);
   result_free(&r);
+  rmtree(dir);
 }
 
 /* ---- usage, version, unknown arguments ----------------------------------- */
 
-static void test_usage(void **state)
-{
+static void test_usage(void **state) {
   (void)state;
   char dir[2048];
   tmpdir(dir, sizeof dir);
@@ -321,10 +324,10 @@ static void test_usage(void **state)
     assert_non_null(strstr(text, cases[i].text));
     result_free(&r);
   }
+  rmtree(dir);
 }
 
-int main(void)
-{
+int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_usage),
       cmocka_unit_test(test_bad_scenes),

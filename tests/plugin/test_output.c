@@ -46,8 +46,7 @@ typedef struct fixture {
 } fixture;
 
 /* Builds model + sim from the inline scene plus overrides; fails the test on error. */
-static void build(fixture *f, const char *const *sets, int nset)
-{
+static void build(fixture *f, const char *const *sets, int nset) {
   char err[2048] = "";
   f->m = hd_model_parse(SCENE, strlen(SCENE), "box.yaml", sets, nset, err, sizeof err);
   if (!f->m)
@@ -59,18 +58,24 @@ static void build(fixture *f, const char *const *sets, int nset)
   assert_non_null(f->sim);
 }
 
-static void teardown_fixture(fixture *f)
-{
+static void teardown_fixture(fixture *f) {
   hd_sim_destroy(f->sim);
   hd_model_free(f->m);
   f->sim = NULL;
   f->m = NULL;
 }
 
-static void tmpdir(char *buf, size_t len)
-{
+static void tmpdir(char *buf, size_t len) {
   snprintf(buf, len, "%s/test_output_XXXXXX", HD_BUILD_DIR);
   assert_non_null(mkdtemp(buf));
+}
+
+/* Removes a test's scratch directory; only reached when the test passed, so
+ * a failing test leaves its files behind for inspection. */
+static void rmtree(const char *dir) {
+  char cmd[4200];
+  snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+  assert_int_equal(system(cmd), 0);
 }
 
 /* ---- an independent reader for what the writers wrote ---------------- */
@@ -81,16 +86,14 @@ typedef struct table {
   int rows, cols;
 } table;
 
-static void table_free(table *t)
-{
+static void table_free(table *t) {
   for (int i = 0; i < 8; i++)
     free(t->line[i]);
   free(t->v);
   memset(t, 0, sizeof *t);
 }
 
-static int count_fields(const char *s, char sep)
-{
+static int count_fields(const char *s, char sep) {
   int n = 1;
   for (; *s && *s != '\n'; s++)
     n += *s == sep;
@@ -98,8 +101,7 @@ static int count_fields(const char *s, char sep)
 }
 
 /* Reads `nheader` header lines then rows of `sep`-separated numbers. */
-static void read_table(const char *path, int nheader, char sep, table *t)
-{
+static void read_table(const char *path, int nheader, char sep, table *t) {
   memset(t, 0, sizeof *t);
   FILE *f = fopen(path, "r");
   if (!f)
@@ -141,8 +143,7 @@ static void read_table(const char *path, int nheader, char sep, table *t)
 }
 
 /* The k-th field of a `sep`-separated header line, into out. */
-static void field(const char *line, char sep, int k, char *out, size_t len)
-{
+static void field(const char *line, char sep, int k, char *out, size_t len) {
   for (; k > 0 && line; k--) {
     line = strchr(line, sep);
     if (line)
@@ -153,8 +154,7 @@ static void field(const char *line, char sep, int k, char *out, size_t len)
   snprintf(out, len, "%.*s", (int)n, line);
 }
 
-static void assert_close(double got, double want, double rel)
-{
+static void assert_close(double got, double want, double rel) {
   double tol = rel * fabs(want) + 1e-300;
   if (!(fabs(got - want) <= tol))
     print_error("got %.17g, want %.17g (rel %g)\n", got, want, rel);
@@ -163,8 +163,7 @@ static void assert_close(double got, double want, double rel)
 
 /* ---- the writers ------------------------------------------------------- */
 
-static void test_write_and_read_back(void **state)
-{
+static void test_write_and_read_back(void **state) {
   (void)state;
   char dec[64];
   snprintf(dec, sizeof dec, "outputs.decimation=%d", DECIMATION);
@@ -259,11 +258,11 @@ static void test_write_and_read_back(void **state)
 
   free(want);
   teardown_fixture(&f);
+  rmtree(dir);
 }
 
 /* Rows reach the disk as they are written, before close. */
-static void test_rows_flushed(void **state)
-{
+static void test_rows_flushed(void **state) {
   (void)state;
   const char *sets[] = {"outputs.formats=[out]", "outputs.decimation=1"};
   fixture f;
@@ -283,13 +282,13 @@ static void test_rows_flushed(void **state)
   table_free(&t);
   assert_int_equal(hd_writer_close(w), 0);
   teardown_fixture(&f);
+  rmtree(dir);
 }
 
 /* ---- selection ---------------------------------------------------------- */
 
 /* Indices selected with the given outputs.channels override. */
-static int select_with(const char *channels, int *index, char *err, size_t errlen)
-{
+static int select_with(const char *channels, int *index, char *err, size_t errlen) {
   char set[1024];
   snprintf(set, sizeof set, "outputs.channels=%s", channels);
   const char *sets[] = {set};
@@ -300,13 +299,11 @@ static int select_with(const char *channels, int *index, char *err, size_t errle
   return n;
 }
 
-static int ci_prefix(const char *s, const char *prefix)
-{
+static int ci_prefix(const char *s, const char *prefix) {
   return strncasecmp(s, prefix, strlen(prefix)) == 0;
 }
 
-static void test_select_glob_order_dedup(void **state)
-{
+static void test_select_glob_order_dedup(void **state) {
   (void)state;
   fixture f;
   build(&f, NULL, 0);
@@ -376,8 +373,7 @@ static void test_select_glob_order_dedup(void **state)
   teardown_fixture(&f);
 }
 
-static void test_select_unknown_channel(void **state)
-{
+static void test_select_unknown_channel(void **state) {
   (void)state;
   int index[MAXSEL];
   char err[1024] = "";
@@ -401,12 +397,12 @@ static void test_select_unknown_channel(void **state)
   assert_non_null(strstr(err, "outputs.channels"));
   assert_non_null(strstr(err, "Bogus"));
   teardown_fixture(&f);
+  rmtree(dir);
 }
 
 /* ---- bad arguments ------------------------------------------------------- */
 
-static void test_null_and_bad_input(void **state)
-{
+static void test_null_and_bad_input(void **state) {
   (void)state;
   char err[256];
   int index[4];
@@ -433,10 +429,10 @@ static void test_null_and_bad_input(void **state)
   assert_null(hd_writer_open(f.sim, bad, err, sizeof err));
   assert_true(err[0] != '\0');
   teardown_fixture(&f);
+  rmtree(dir);
 }
 
-int main(void)
-{
+int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_write_and_read_back),
       cmocka_unit_test(test_rows_flushed),

@@ -20,9 +20,17 @@
 #define DEG (3.14159265358979323846 / 180.0)
 #define BOX HD_TEST_SCENES "/box_heave.yaml"
 
-/* A two-body scene with a hinge, small enough to reason about by hand. */
+/* cmocka's assert_float_equal rounds to float; these values need double. */
+#define assert_near(a, b, tol)                                                        \
+  do {                                                                                \
+    double a_ = (a), b_ = (b);                                                        \
+    if (!(fabs(a_ - b_) <= (tol)))                                                    \
+      fail_msg("%s = %.17g, expected %.17g (tolerance %g)", #a, a_, b_, (double)(tol)); \
+  } while (0)
+
+/* Three bodies, a hinge and a slider, small enough to reason about by hand. */
 static const char *const two_body =
-    "simulation: {dt: 0.01, duration: 5}\n"                        /* 1 */
+    "simulation: {dt: 0.01, duration: 5}\n"                         /* 1 */
     "bodies:\n"                                                     /* 2 */
     "  - name: hull\n"                                              /* 3 */
     "    mass: 2000\n"                                              /* 4 */
@@ -34,20 +42,21 @@ static const char *const two_body =
     "    mass: 100\n"                                               /* 10 */
     "    inertia: [[10, 1, 0], [1, 10, 0], [0, 0, 10]]\n"           /* 11 */
     "    initial_velocity: [0, 0, 0, 0, 90, 0]\n"                   /* 12 */
-    "joints:\n"                                                     /* 13 */
-    "  - name: pivot\n"                                             /* 14 */
-    "    type: hinge\n"                                             /* 15 */
-    "    body1: hull\n"                                             /* 16 */
-    "    body2: flap\n"                                             /* 17 */
-    "    axis: [0, 3, 4]\n"                                         /* 18 */
-    "    stiffness: 7\n"                                            /* 19 */
-    "  - type: slider\n"                                            /* 20 */
-    "    body1: world\n"                                            /* 21 */
-    "    body2: hull\n"                                             /* 22 */
-    "outputs:\n"                                                    /* 23 */
-    "  formats: csv\n"                                              /* 24 */
-    "  channels: [PtfmHeave, \"Ptfm*\"]\n"                          /* 25 */
-    "  decimation: 4\n";                                            /* 26 */
+    "  - {name: buoy, mass: 10, inertia: [1, 1, 1]}\n"              /* 13 */
+    "joints:\n"                                                     /* 14 */
+    "  - name: pivot\n"                                             /* 15 */
+    "    type: hinge\n"                                             /* 16 */
+    "    body1: hull\n"                                             /* 17 */
+    "    body2: flap\n"                                             /* 18 */
+    "    axis: [0, 3, 4]\n"                                         /* 19 */
+    "    stiffness: 7\n"                                            /* 20 */
+    "  - type: slider\n"                                            /* 21 */
+    "    body1: world\n"                                            /* 22 */
+    "    body2: buoy\n"                                             /* 23 */
+    "outputs:\n"                                                    /* 24 */
+    "  formats: csv\n"                                              /* 25 */
+    "  channels: [PtfmHeave, \"Ptfm*\"]\n"                          /* 26 */
+    "  decimation: 4\n"; /* 27 */
 
 static hd_model *parse(const char *text, const char *const *ov, int nov, char *err, size_t n) {
   return hd_model_parse(text, strlen(text), "inline/two_body.yaml", ov, nov, err, n);
@@ -61,13 +70,13 @@ static void test_box_heave_values(void **state) {
   assert_string_equal(m->scene_path, BOX);
   assert_string_equal(m->name, "box_heave");
   assert_true(strstr(m->title, "10 m cube") != NULL);
-  assert_double_equal(m->dt, 0.02, 0);
-  assert_double_equal(m->duration, 20, 0);
+  assert_near(m->dt, 0.02, 0);
+  assert_near(m->duration, 20, 0);
   assert_int_equal(m->formulation, HD_MULTIBODY);
-  assert_double_equal(m->probe_angle, 0.2 * DEG, 1e-15);
-  assert_double_equal(m->rho, 1025, 0);
-  assert_double_equal(m->g, 9.80665, 0);
-  assert_double_equal(m->water_depth, 200, 0);
+  assert_near(m->probe_angle, 0.2 * DEG, 1e-15);
+  assert_near(m->rho, 1025, 0);
+  assert_near(m->g, 9.80665, 0);
+  assert_near(m->water_depth, 200, 0);
   assert_int_equal(m->nbody, 1);
   assert_int_equal(m->njoint, 0);
   assert_int_equal(m->nhydro, 1);
@@ -75,10 +84,10 @@ static void test_box_heave_values(void **state) {
 
   const hd_body_def *b = &m->body[0];
   assert_string_equal(b->name, "box");
-  assert_double_equal(b->mass, 5.125e5, 0);
+  assert_near(b->mass, 5.125e5, 0);
   for (int i = 0; i < 9; i++)
-    assert_double_equal(b->inertia[i], i % 4 == 0 ? 8.541667e6 : 0.0, 0);
-  assert_double_equal(b->disp0[2], 0.5, 0);
+    assert_near(b->inertia[i], i % 4 == 0 ? 8.541667e6 : 0.0, 0);
+  assert_near(b->disp0[2], 0.5, 0);
   assert_int_equal(b->has_initial, 1);
   assert_int_equal(b->hydro, 0);
   assert_int_equal(m->hydro_body[0], 0);
@@ -88,13 +97,13 @@ static void test_box_heave_values(void **state) {
   const double a[6] = {2.0e5, 2.0e5, 3.3e5, 1.0e6, 1.0e6, 0};
   for (int i = 0; i < 6; i++)
     for (int j = 0; j < 6; j++) {
-      assert_double_equal(h->C[6 * i + j], i == j ? c[i] : 0.0, 0);
-      assert_double_equal(h->A[6 * i + j], i == j ? a[i] : 0.0, 0);
-      assert_double_equal(h->B_quad[6 * i + j], 0.0, 0);
+      assert_near(h->C[6 * i + j], i == j ? c[i] : 0.0, 0);
+      assert_near(h->A[6 * i + j], i == j ? a[i] : 0.0, 0);
+      assert_near(h->B_quad[6 * i + j], 0.0, 0);
     }
-  assert_double_equal(h->B_lin[6 * 2 + 2], 5.0e4, 0);
-  assert_double_equal(h->F0[2], 5.025908e6, 0);
-  assert_double_equal(h->F0[2], b->mass * m->g, 1.0); /* weight balanced to within 1 N */
+  assert_near(h->B_lin[6 * 2 + 2], 5.0e4, 0);
+  assert_near(h->F0[2], 5.025908e6, 0);
+  assert_near(h->F0[2], b->mass * m->g, 1.0); /* weight balanced to within 1 N */
   assert_int_equal(h->has_added_mass, 1);
 
   assert_int_equal(m->output.npattern, 0);
@@ -114,22 +123,22 @@ static void test_two_body_values(void **state) {
   assert_string_equal(m->scene_path, "");
   assert_string_equal(m->name, "two_body"); /* file stem of the name argument */
   assert_string_equal(m->title, "");
-  assert_double_equal(m->rho, 1025, 0); /* environment defaults */
-  assert_double_equal(m->water_depth, 200, 0);
+  assert_near(m->rho, 1025, 0); /* environment defaults */
+  assert_near(m->water_depth, 200, 0);
   assert_int_equal(m->platform, 0);     /* first body with hydro */
 
   const hd_body_def *hull = &m->body[0], *flap = &m->body[1];
   const double i6[9] = {300, 10, 20, 10, 400, 30, 20, 30, 500};
-  for (int i = 0; i < 9; i++) assert_double_equal(hull->inertia[i], i6[i], 0);
-  assert_double_equal(flap->inertia[1], 1, 0);
-  assert_double_equal(flap->inertia[3], 1, 0);
-  for (int i = 0; i < 3; i++) assert_double_equal(flap->com[i], 0, 0);
+  for (int i = 0; i < 9; i++) assert_near(hull->inertia[i], i6[i], 0);
+  assert_near(flap->inertia[1], 1, 0);
+  assert_near(flap->inertia[3], 1, 0);
+  for (int i = 0; i < 3; i++) assert_near(flap->com[i], 0, 0);
   assert_int_equal(hull->has_initial, 0);
   assert_int_equal(flap->has_initial, 1);
-  assert_double_equal(flap->vel0[4], 90 * DEG, 1e-15);
+  assert_near(flap->vel0[4], 90 * DEG, 1e-15);
   assert_int_equal(flap->hydro, -1);
   for (int i = 0; i < 36; i++)
-    assert_double_equal(m->hydro[0].C[i], i % 7 == 0 ? i / 7 + 1 : 0, 0);
+    assert_near(m->hydro[0].C[i], i % 7 == 0 ? i / 7 + 1 : 0, 0);
   assert_int_equal(m->hydro[0].has_added_mass, 0);
 
   assert_int_equal(m->njoint, 2);
@@ -138,22 +147,24 @@ static void test_two_body_values(void **state) {
   assert_int_equal(p->type, HD_JOINT_HINGE);
   assert_int_equal(p->body1, 0);
   assert_int_equal(p->body2, 1);
-  assert_double_equal(p->axis[0], 0.0, 0);
-  assert_double_equal(p->axis[1], 0.6, 1e-15);
-  assert_double_equal(p->axis[2], 0.8, 1e-15);
-  assert_double_equal(p->stiffness, 7, 0);
-  assert_double_equal(p->damping, 0, 0);
+  assert_near(p->axis[0], 0.0, 0);
+  assert_near(p->axis[1], 0.6, 1e-15);
+  assert_near(p->axis[2], 0.8, 1e-15);
+  assert_near(p->stiffness, 7, 0);
+  assert_near(p->damping, 0, 0);
   assert_string_equal(s->name, "joint2");
   assert_int_equal(s->type, HD_JOINT_SLIDER);
   assert_int_equal(s->body1, HD_WORLD);
-  assert_double_equal(s->axis[2], 1.0, 0);
+  assert_int_equal(s->body2, 2);
+  assert_int_equal(m->nbody, 3);
+  assert_near(s->axis[2], 1.0, 0);
 
   assert_int_equal(m->output.formats, HD_FORMAT_CSV);
   assert_int_equal(m->output.decimation, 4);
   assert_int_equal(m->output.npattern, 2);
   assert_string_equal(m->output.patterns[0], "PtfmHeave");
   assert_string_equal(m->output.patterns[1], "Ptfm*");
-  assert_int_equal(m->output.pattern_line[1], 25);
+  assert_int_equal(m->output.pattern_line[1], 26);
   hd_model_free(m);
 }
 
@@ -165,7 +176,8 @@ static int read_expects(const char *path, char expect[2][256]) {
   assert_non_null(f);
   while (n < 2 && fgets(line, sizeof line, f) && strncmp(line, "# expect: ", 10) == 0) {
     line[strcspn(line, "\r\n")] = '\0';
-    snprintf(expect[n++], 256, "%s", line + 10);
+    if (strlen(line + 10) >= 256) fail_msg("%s: expect line too long", path);
+    memcpy(expect[n++], line + 10, strlen(line + 10) + 1);
   }
   fclose(f);
   return n;
@@ -231,14 +243,14 @@ static void test_override_values(void **state) {
   };
   hd_model *m = parse(two_body, ov, (int)(sizeof ov / sizeof *ov), err, sizeof err);
   if (!m) fail_msg("%s", err);
-  assert_double_equal(m->dt, 0.05, 0);
-  assert_double_equal(m->body[0].com[2], 1, 0);
-  assert_double_equal(m->body[1].mass, 150, 0);
+  assert_near(m->dt, 0.05, 0);
+  assert_near(m->body[0].com[2], 1, 0);
+  assert_near(m->body[1].mass, 150, 0);
   assert_int_equal(m->joint[0].type, HD_JOINT_FIXED);
-  assert_double_equal(m->rho, 1000, 0);
+  assert_near(m->rho, 1000, 0);
   assert_string_equal(m->output.patterns[1], "Wave1Elev");
-  assert_double_equal(m->hydro[0].C[0], 9, 0);
-  assert_double_equal(m->hydro[0].C[1], 0, 0);
+  assert_near(m->hydro[0].C[0], 9, 0);
+  assert_near(m->hydro[0].C[1], 0, 0);
   assert_string_equal(m->title, "set from the command line");
   hd_model_free(m);
 
@@ -246,7 +258,7 @@ static void test_override_values(void **state) {
   const char *twice[] = {"simulation.duration=1", "simulation.duration=2"};
   m = hd_model_load(BOX, twice, 2, err, sizeof err);
   if (!m) fail_msg("%s", err);
-  assert_double_equal(m->duration, 2, 0);
+  assert_near(m->duration, 2, 0);
   hd_model_free(m);
 }
 
@@ -272,7 +284,7 @@ static void test_override_errors(void **state) {
   expect_fail("bodies[x].mass=1", "bad index");
   expect_fail("bodies[-1].mass=1", "bad index");
   expect_fail("bodies[0]x=1", "expected '.' or '['");
-  expect_fail("bodies[7].mass=1", "index 7 out of range ('bodies' has 2 entries)");
+  expect_fail("bodies[7].mass=1", "index 7 out of range ('bodies' has 3 entries)");
   expect_fail("bodies.rotor.mass=1", "'bodies' has no entry named 'rotor'");
   expect_fail("simulation[0]=1", "'simulation' is not a list");
   expect_fail("simulation.dt.x=1", "'simulation.dt' is a value, not a mapping");
@@ -288,7 +300,9 @@ static void test_override_errors(void **state) {
   expect_fail("simulation.formulation=single-body",
               "joints[0].type: single-body formulation supports only fixed joints (joint 'pivot' is hinge)");
   expect_fail("bodies.hull.initial_displacement=[0,0,1,0,0,0]",
-              "joint tree held by the world (joint 'joint2')");
+              "bodies[1].initial_velocity: body 'flap' is in the same joint tree as body 'hull'");
+  expect_fail("bodies.buoy.initial_velocity=[0,0,1,0,0,0]",
+              "bodies[2].initial_velocity: body 'buoy' is in a joint tree held by the world (joint 'joint2')");
 }
 
 static void test_yaml_tree(void **state) {
@@ -350,6 +364,10 @@ static void test_inline_errors(void **state) {
        "simulation.duration: number out of range"},
       {"simulation: {dt: 1, duration: 1}\nbodies: [{name: a, mass: 1, inertia: [[1,0],[0,1]]}]\n",
        "bodies[0].inertia: expected 3 numbers (diagonal), 6 (Ixx, Iyy, Izz, Ixy, Ixz, Iyz) or a 3x3 nested list, got a 2x2 nested list"},
+      {"simulation: {dt: 1, duration: 1}\nbodies: [{name: a, mass: 1, inertia: [1,0,0,0,1,0,0,0,1]}]\n",
+       "bodies[0].inertia: expected 3 numbers (diagonal), 6 (Ixx, Iyy, Izz, Ixy, Ixz, Iyz) or a 3x3 nested list, got 9 numbers"},
+      {"simulation: {dt: 1, duration: 1}\nbodies: [{name: a, mass: 1, inertia: [1,1,1], hydro: 5}]\n",
+       "2:54: bodies[0].hydro: expected a mapping, got '5'"},
       {"simulation: {dt: 1, duration: 1}\nbodies: [{name: a, mass: 1, inertia: [[1,0,0],[0,1]]}]\n",
        "bodies[0].inertia[1]: row has 2 entries, row 0 has 3"},
       {"simulation: {dt: 1, duration: 1}\nbodies: [{name: a, mass: 1, inertia: [1,1,x]}]\n",
@@ -380,6 +398,8 @@ static void test_inline_errors(void **state) {
       {"simulation: {dt: 1, duration: 1}\nbodies: [{name: a, mass: 1, inertia: [1,1,1]}]\n"
        "outputs: {channels: []}\n",
        "outputs.channels: empty list"},
+      {"simulation: {dt: 1, duration: 1, formulation: \"a\\nb\"}\nbodies: [{name: a, mass: 1, inertia: [1,1,1]}]\n",
+       "simulation.formulation: unknown formulation 'a b'"},
       {"name: 'bad name'\nsimulation: {dt: 1, duration: 1}\nbodies: [{name: a, mass: 1, inertia: [1,1,1]}]\n",
        "1:7: name: name 'bad name' may hold only letters, digits, '_' and .-"},
       {"simulation: {dt: 1, duration: 1, added_mass_probe_angle: 0}\nbodies: [{name: a, mass: 1, inertia: [1,1,1]}]\n",
@@ -421,22 +441,22 @@ static void test_inline_accepts(void **state) {
   hd_model *m = hd_model_parse(text, strlen(text), NULL, NULL, 0, err, sizeof err);
   if (!m) fail_msg("%s", err);
   assert_string_equal(m->name, "my.scene-1");
-  assert_double_equal(m->dt, 1e-3, 0);
-  assert_double_equal(m->duration, 0, 0);
+  assert_near(m->dt, 1e-3, 0);
+  assert_near(m->duration, 0, 0);
   assert_int_equal(m->formulation, HD_SINGLE_BODY);
   assert_int_equal(m->platform, 1);
-  assert_double_equal(m->probe_angle, DEG, 1e-15);
-  assert_double_equal(m->g, 0, 0);
+  assert_near(m->probe_angle, DEG, 1e-15);
+  assert_near(m->g, 0, 0);
   assert_int_equal(m->nhydro, 2);
   assert_int_equal(m->body[0].hydro, 0);
   assert_int_equal(m->hydro[0].has_added_mass, 0);
   assert_int_equal(m->body[1].hydro, 1);
   assert_int_equal(m->hydro_body[1], 1);
   assert_int_equal(m->hydro[1].has_added_mass, 1);
-  assert_double_equal(m->hydro[1].A[1], 1, 0);
-  assert_double_equal(m->hydro[1].A[6], 1, 0);
+  assert_near(m->hydro[1].A[1], 1, 0);
+  assert_near(m->hydro[1].A[6], 1, 0);
   const double disp[6] = {1, 2, 3, 30 * DEG, -45 * DEG, 180 * DEG};
-  for (int i = 0; i < 6; i++) assert_double_equal(m->body[1].disp0[i], disp[i], 1e-15);
+  for (int i = 0; i < 6; i++) assert_near(m->body[1].disp0[i], disp[i], 1e-15);
   assert_int_equal(m->body[1].has_initial, 1);
   assert_int_equal(m->output.npattern, 1);
   assert_string_equal(m->output.patterns[0], "PtfmSurge");
@@ -481,7 +501,7 @@ static void test_null_and_bad_arguments(void **state) {
   assert_non_null(strstr(err, "x: no scene text"));
   assert_null(hd_model_parse(NULL, 0, NULL, NULL, 0, NULL, 0));
   assert_null(hd_model_parse("a: [", 4, NULL, NULL, 0, err, sizeof err));
-  assert_non_null(strstr(err, "<scene>:1:5: YAML syntax error"));
+  assert_non_null(strstr(err, "<scene>:2:1: YAML syntax error"));
   assert_null(hd_model_parse("x", 1, "x", ok, 1, NULL, 0));
 
   /* a short buffer truncates the message but stays terminated */

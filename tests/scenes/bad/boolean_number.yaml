@@ -1,4 +1,4 @@
-# expect: boolean_number.yaml:6:13: environment.rho: expected a number, got 'true'
+# expect: boolean_number.yaml:6:12: environment.rho: expected a number, got 'true'
 simulation: {dt: 0.01, duration: 10}
 bodies:
   - {name: box, mass: 1000, inertia: [100, 100, 100]}

@@ -1,4 +1,4 @@
-# expect: duplicate_key.yaml:6:3: simulation.dt: duplicate key (first given at line 4)
+# expect: duplicate_key.yaml:5:3: simulation.dt: duplicate key (first given at line 3)
 simulation:
   dt: 0.01
   duration: 10

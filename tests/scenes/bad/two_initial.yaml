@@ -1,4 +1,4 @@
-# expect: two_initial.yaml:13:22: bodies[1].initial_velocity
+# expect: two_initial.yaml:13:23: bodies[1].initial_velocity
 # expect: body 'tower' is in the same joint tree as body 'barge', which already has an initial state
 simulation: {dt: 0.01, duration: 10}
 bodies:

@@ -1,0 +1,61 @@
+/* Shared helpers for hydrode's tests: build a sim from inline scene text,
+ * find zero crossings, RMS differences. Header-only, static. */
+#ifndef HYDRODE_TESTS_TEST_UTIL_H
+#define HYDRODE_TESTS_TEST_UTIL_H
+
+#include <hydrode/hydrode.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+/* Model from printf-style scene text; aborts the test on failure. */
+static __attribute__((unused)) hd_model *tu_model(const char *fmt, ...) {
+  static char text[16384]; /* test-only scratch */
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(text, sizeof text, fmt, ap);
+  va_end(ap);
+  char err[512] = "";
+  hd_model *m = hd_model_parse(text, strlen(text), "inline.yaml", NULL, 0, err, sizeof err);
+  if (!m) {
+    fprintf(stderr, "scene failed: %s\n--- scene ---\n%s\n", err, text);
+    abort();
+  }
+  return m;
+}
+
+static __attribute__((unused)) hd_sim *tu_sim(const hd_model *m) {
+  char err[512] = "";
+  hd_sim *s = hd_sim_create(m, err, sizeof err);
+  if (!s) {
+    fprintf(stderr, "sim failed: %s\n", err);
+    abort();
+  }
+  return s;
+}
+
+/* Times of upward zero crossings of y(t) (linear interpolation); returns count. */
+static __attribute__((unused)) int tu_upcrossings(const double *t, const double *y, int n, double *out, int cap) {
+  int k = 0;
+  for (int i = 1; i < n && k < cap; i++)
+    if (y[i - 1] < 0 && y[i] >= 0) out[k++] = t[i - 1] + (t[i] - t[i - 1]) * (-y[i - 1]) / (y[i] - y[i - 1]);
+  return k;
+}
+
+/* RMS of (a - b) divided by the RMS of b. */
+static __attribute__((unused)) double tu_rel_rms(const double *a, const double *b, int n) {
+  double num = 0, den = 0;
+  for (int i = 0; i < n; i++) {
+    num += (a[i] - b[i]) * (a[i] - b[i]);
+    den += b[i] * b[i];
+  }
+  return sqrt(num / den);
+}
+
+#endif
