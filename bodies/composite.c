@@ -15,7 +15,7 @@ static int find_root(int *parent, int i) {
   return i;
 }
 
-int hd_clusters_build(const hd_model *m, int fixed_only, hd_clusters *out) {
+int hd_clusters_build(const hd_model *m, hd_grouping how, hd_clusters *out) {
   memset(out, 0, sizeof *out);
   int n = m->nbody;
   int *parent = malloc(sizeof(int) * (size_t)n);
@@ -25,12 +25,13 @@ int hd_clusters_build(const hd_model *m, int fixed_only, hd_clusters *out) {
   for (int i = 0; i < n; i++) parent[i] = i;
   for (int j = 0; j < m->njoint; j++) {
     const hd_joint_def *jd = &m->joint[j];
-    if (fixed_only && jd->type != HD_JOINT_FIXED) continue;
+    if (how == HD_GROUP_FIXED && jd->type != HD_JOINT_FIXED) continue;
     if (jd->body1 == HD_WORLD || jd->body2 == HD_WORLD) {
       int b = jd->body1 == HD_WORLD ? jd->body2 : jd->body1;
       if (b >= 0 && jd->type == HD_JOINT_FIXED) grounded[b] = 1;
       continue;
     }
+    if (how == HD_GROUP_NONE) continue;
     int a = find_root(parent, jd->body1), b = find_root(parent, jd->body2);
     if (a != b) parent[b] = a;
   }
@@ -96,7 +97,7 @@ void hd_clusters_free(hd_clusters *c) {
 
 int hd_initial_states(const hd_model *m, hd_body_state *out) {
   hd_clusters trees;
-  int rc = hd_clusters_build(m, 0, &trees);
+  int rc = hd_clusters_build(m, HD_GROUP_TREES, &trees);
   if (rc) return rc;
   for (int t = 0; t < trees.ncluster; t++) {
     const hd_cluster *c = &trees.cluster[t];
@@ -154,12 +155,14 @@ void hd_cluster_member_state(const hd_cluster *c, const hd_body_def *b, const do
 }
 
 void hd_body_state_point(const hd_body_state *s, const double p0[3], double out[3]) {
+  if (!s || !p0 || !out) return; /* public: NULL leaves out untouched */
   double r[3];
   hd_mat3_vec(s->R, p0, r);
   for (int d = 0; d < 3; d++) out[d] = r[d] + s->origin[d];
 }
 
 void hd_body_state_point_velocity(const hd_body_state *s, const double p[3], double out[3]) {
+  if (!s || !p || !out) return;
   double r[3] = {p[0] - s->com[0], p[1] - s->com[1], p[2] - s->com[2]}, wxr[3];
   hd_cross(s->omega, r, wxr);
   for (int d = 0; d < 3; d++) out[d] = s->vel[d] + wxr[d];

@@ -22,9 +22,14 @@ typedef struct hd_clusters {
   int *cluster_of;       /* nbody: cluster index of each body */
 } hd_clusters;
 
-/* Lump bodies connected by joints. fixed_only = 1: only fixed joints weld
- * (rigid clusters); 0: every joint connects (joint trees). Returns 0 or HD_ENOMEM. */
-int hd_clusters_build(const hd_model *m, int fixed_only, hd_clusters *out);
+typedef enum hd_grouping {
+  HD_GROUP_FIXED = 1,  /* bodies welded by fixed joints (rigid clusters) */
+  HD_GROUP_TREES = 0,  /* bodies connected by any joint (joint trees) */
+  HD_GROUP_NONE = 2    /* every body alone (fixed joints to the world still ground it) */
+} hd_grouping;
+
+/* Lump bodies connected by joints as `how` says. Returns 0 or HD_ENOMEM. */
+int hd_clusters_build(const hd_model *m, hd_grouping how, hd_clusters *out);
 void hd_clusters_free(hd_clusters *c);
 
 /* Initial kinematics of every body: each joint tree moves rigidly with the

@@ -1,4 +1,5 @@
-/* Implicit added mass for the multibody (ODE) path.
+/* Implicit added mass for the multibody (ODE) path. "Body" below is an ODE
+ * body (a welded group of model bodies, see ode_world.h).
  *
  * ODE bodies carry a scalar mass and a 3x3 inertia, but a body in water moves
  * as if its mass matrix were M + A with A a full 6x6 (6N x 6N between bodies).
@@ -36,16 +37,17 @@
 #include "plugin/sim_internal.h"
 
 struct hd_added_mass {
-  int nb;          /* bodies with added mass */
-  int *body;       /* their indices */
+  int nb;          /* ODE bodies carrying added mass */
+  int *ib;         /* their ODE body indices */
+  int *rep;        /* one model body of each (gives its orientation) */
   int n;           /* 6 nb */
   double *P;       /* n x n response, column-major (unit wrench -> velocity change) */
   double *Pb;      /* the same in the bodies' own axes at the last probe, column-major */
   double *Msys;    /* n x n system matrix, column-major */
-  double *A;       /* n x n added mass at the CMs, row-major */
-  double *Ab;      /* 36 scratch */
-  double *u_old, *u_base, *u, *rhs;
-  double *W_probe; /* 6 per model body */
+  double *A;       /* n x n added mass at the ODE bodies' CMs, row-major */
+  double *bias;    /* n: velocity-dependent added-mass wrench at the CMs */
+  double *u_old, *u_base, *u, *rhs, *acc;
+  double *extra;   /* 6 per ODE body: wrench passed to the ODE step */
   double *scale;   /* n: probe magnitude per DOF */
   int *ipiv;
   double *q_rel;   /* 4 per model body: orientation relative to the reference body at the probe */
@@ -55,69 +57,78 @@ struct hd_added_mass {
   long nprobe;
 };
 
-hd_added_mass *hd_added_mass_create(const hd_model *m) {
+void hd_added_mass_destroy(hd_added_mass *am) {
+  if (!am) return;
+  free(am->ib);
+  free(am->rep);
+  free(am->P);
+  free(am->Pb);
+  free(am->Msys);
+  free(am->A);
+  free(am->bias);
+  free(am->u_old);
+  free(am->u_base);
+  free(am->u);
+  free(am->rhs);
+  free(am->acc);
+  free(am->extra);
+  free(am->scale);
+  free(am->ipiv);
+  free(am->q_rel);
+  free(am->r_rel);
+  free(am);
+}
+
+hd_added_mass *hd_added_mass_create(const hd_model *m, const hd_ode_world *w) {
   hd_added_mass *am = calloc(1, sizeof *am);
   if (!am) return NULL;
-  am->body = malloc(sizeof(int) * (size_t)m->nbody);
-  if (!am->body) goto fail;
-  for (int b = 0; b < m->nbody; b++) {
+  int nib = hd_ode_world_ibody_count(w);
+  am->ib = malloc(sizeof(int) * (size_t)(nib ? nib : 1));
+  am->rep = malloc(sizeof(int) * (size_t)(nib ? nib : 1));
+  if (!am->ib || !am->rep) goto fail;
+  for (int i = 0; i < nib; i++) {
     int has = 0;
-    for (int h = 0; h < m->nhydro; h++) has |= m->hydro_body[h] == b && m->hydro[h].has_added_mass;
-    if (has) am->body[am->nb++] = b;
+    for (int h = 0; h < m->nhydro; h++)
+      has |= m->hydro[h].has_added_mass && hd_ode_world_ibody_of(w, m->hydro_body[h]) == i;
+    if (!has) continue;
+    am->ib[am->nb] = i;
+    am->rep[am->nb++] = hd_ode_world_ibody_member(w, i);
   }
   int n = am->n = 6 * am->nb;
-  size_t nn = (size_t)n * (size_t)n;
+  size_t nn = (size_t)n * (size_t)n, nv = (size_t)(n ? n : 1);
   am->P = calloc(nn, sizeof(double));
   am->Pb = calloc(nn, sizeof(double));
   am->Msys = calloc(nn, sizeof(double));
   am->A = calloc(nn, sizeof(double));
-  am->Ab = calloc(36, sizeof(double));
-  am->u_old = calloc((size_t)n, sizeof(double));
-  am->u_base = calloc((size_t)n, sizeof(double));
-  am->u = calloc((size_t)n, sizeof(double));
-  am->rhs = calloc((size_t)n, sizeof(double));
-  am->scale = calloc((size_t)n, sizeof(double));
-  am->ipiv = calloc((size_t)n, sizeof(int));
-  am->W_probe = calloc((size_t)m->nbody * 6, sizeof(double));
+  am->bias = calloc(nv, sizeof(double));
+  am->u_old = calloc(nv, sizeof(double));
+  am->u_base = calloc(nv, sizeof(double));
+  am->u = calloc(nv, sizeof(double));
+  am->rhs = calloc(nv, sizeof(double));
+  am->acc = calloc(nv, sizeof(double));
+  am->scale = calloc(nv, sizeof(double));
+  am->ipiv = calloc(nv, sizeof(int));
+  am->extra = calloc((size_t)(nib ? nib : 1) * 6, sizeof(double));
   am->q_rel = calloc((size_t)m->nbody * 4, sizeof(double));
   am->r_rel = calloc((size_t)m->nbody * 3, sizeof(double));
-  if (!am->P || !am->Pb || !am->q_rel || !am->r_rel || !am->Msys || !am->A || !am->Ab || !am->u_old || !am->u_base || !am->u ||
-      !am->rhs || !am->scale || !am->ipiv || !am->W_probe)
+  if (!am->P || !am->Pb || !am->Msys || !am->A || !am->bias || !am->u_old || !am->u_base ||
+      !am->u || !am->rhs || !am->acc || !am->scale || !am->ipiv || !am->extra || !am->q_rel ||
+      !am->r_rel)
     goto fail;
   for (int i = 0; i < am->nb; i++) {
-    const hd_body_def *bd = &m->body[am->body[i]];
     /* Probe magnitudes giving velocity changes of order 1 m/s or 1 rad/s:
      * the response is affine, so any size is exact up to round-off. */
-    double Iavg = (bd->inertia[0] + bd->inertia[4] + bd->inertia[8]) / 3.0;
+    double mass, inertia;
+    hd_ode_world_ibody_mass(w, am->ib[i], &mass, &inertia);
     for (int c = 0; c < 3; c++) {
-      am->scale[6 * i + c] = bd->mass / m->dt;
-      am->scale[6 * i + 3 + c] = Iavg / m->dt;
+      am->scale[6 * i + c] = mass / m->dt;
+      am->scale[6 * i + 3 + c] = inertia / m->dt;
     }
   }
   return am;
 fail:
   hd_added_mass_destroy(am);
   return NULL;
-}
-
-void hd_added_mass_destroy(hd_added_mass *am) {
-  if (!am) return;
-  free(am->body);
-  free(am->P);
-  free(am->Pb);
-  free(am->q_rel);
-  free(am->r_rel);
-  free(am->Msys);
-  free(am->A);
-  free(am->Ab);
-  free(am->u_old);
-  free(am->u_base);
-  free(am->u);
-  free(am->rhs);
-  free(am->scale);
-  free(am->ipiv);
-  free(am->W_probe);
-  free(am);
 }
 
 void hd_added_mass_invalidate(hd_added_mass *am) {
@@ -127,13 +138,13 @@ void hd_added_mass_invalidate(hd_added_mass *am) {
 long hd_added_mass_probe_count(const hd_added_mass *am) { return am ? am->nprobe : 0; }
 
 static void read_velocities(const hd_added_mass *am, const hd_sim *s, double *u) {
-  for (int i = 0; i < am->nb; i++) hd_ode_world_get_velocity(s->ode, am->body[i], u + 6 * i);
+  for (int i = 0; i < am->nb; i++) hd_ode_world_get_velocity(s->ode, am->ib[i], u + 6 * i);
 }
 
 /* Configuration of body b relative to the reference (first added-mass) body:
  * relative orientation and CM position in the reference body's axes. */
 static void relative_config(const hd_added_mass *am, const hd_sim *s, int b, double q[4], double r[3]) {
-  const hd_body_state *ref = &s->bs[am->body[0]], *bb = &s->bs[b];
+  const hd_body_state *ref = &s->bs[am->rep[0]], *bb = &s->bs[b];
   double Rt[9], Rrel[9], d[3];
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++) Rt[3 * i + j] = ref->R[3 * j + i];
@@ -162,36 +173,34 @@ static void rotate_response(hd_added_mass *am, const hd_sim *s, int to_world) {
   double *dst = to_world ? am->P : am->Pb;
   for (int bi = 0; bi < nblk; bi++)
     for (int bj = 0; bj < nblk; bj++) {
-      const double *Ri = s->bs[am->body[bi / 2]].R, *Rj = s->bs[am->body[bj / 2]].R;
-      double B[9], T[9], O[9];
+      const double *Ri = s->bs[am->rep[bi / 2]].R, *Rj = s->bs[am->rep[bj / 2]].R;
+      double B[9], T[9], O[9], Rt[9];
       for (int a = 0; a < 3; a++)
         for (int c = 0; c < 3; c++) B[3 * a + c] = src[(3 * bi + a) + (size_t)n * (3 * bj + c)];
-      if (to_world) {
-        double RjT[9];
-        for (int a = 0; a < 3; a++)
-          for (int c = 0; c < 3; c++) RjT[3 * a + c] = Rj[3 * c + a];
-        hd_mat3_mul(Ri, B, T);
-        hd_mat3_mul(T, RjT, O);
-      } else {
-        double RiT[9];
-        for (int a = 0; a < 3; a++)
-          for (int c = 0; c < 3; c++) RiT[3 * a + c] = Ri[3 * c + a];
-        hd_mat3_mul(RiT, B, T);
-        hd_mat3_mul(T, Rj, O);
-      }
+      const double *L = to_world ? Ri : Rt, *Rr = to_world ? Rt : Rj;
+      for (int a = 0; a < 3; a++)
+        for (int c = 0; c < 3; c++) Rt[3 * a + c] = to_world ? Rj[3 * c + a] : Ri[3 * c + a];
+      hd_mat3_mul(L, B, T);
+      hd_mat3_mul(T, Rr, O);
       for (int a = 0; a < 3; a++)
         for (int c = 0; c < 3; c++) dst[(3 * bi + a) + (size_t)n * (3 * bj + c)] = O[3 * a + c];
     }
 }
 
+static int step_and_read(hd_added_mass *am, hd_sim *s, const double *W, double *u) {
+  if (hd_ode_world_step(s->ode, s->bs, W, am->extra, s->m->dt)) return HD_ENUMERIC;
+  read_velocities(am, s, u);
+  hd_ode_world_restore(s->ode);
+  return HD_OK;
+}
+
 static int probe(hd_added_mass *am, hd_sim *s, const double *W) {
-  size_t n6 = (size_t)s->m->nbody * 6;
   for (int k = 0; k < am->n; k++) {
-    memcpy(am->W_probe, W, n6 * sizeof(double));
-    am->W_probe[6 * am->body[k / 6] + k % 6] += am->scale[k];
-    if (hd_ode_world_step(s->ode, am->W_probe, s->m->dt)) return HD_ENUMERIC;
-    read_velocities(am, s, am->u);
-    hd_ode_world_restore(s->ode);
+    double *e = am->extra + 6 * am->ib[k / 6] + k % 6;
+    *e += am->scale[k];
+    int rc = step_and_read(am, s, W, am->u);
+    *e -= am->scale[k];
+    if (rc) return rc;
     for (int i = 0; i < am->n; i++) am->P[i + (size_t)am->n * k] = (am->u[i] - am->u_base[i]) / am->scale[k];
   }
   rotate_response(am, s, 0);
@@ -205,45 +214,63 @@ static int probe(hd_added_mass *am, hd_sim *s, const double *W) {
   return HD_OK;
 }
 
-/* Block-diagonal A at the CMs for the current state (one 6x6 per body, the
- * sum of its hydro entries) and the velocity-dependent part of the added-mass
- * wrench (see hd_linear_hydro_added_mass), added to W and `added`. */
-static void assemble_added_mass(hd_added_mass *am, const hd_sim *s, double *W, double *added) {
+/* Block-diagonal A at the ODE bodies' CMs for the current state and the
+ * velocity-dependent part of the added-mass wrench (hd_linear_hydro_added_mass). */
+static void assemble_added_mass(hd_added_mass *am, const hd_sim *s) {
   int n = am->n;
   memset(am->A, 0, sizeof(double) * (size_t)n * (size_t)n);
+  memset(am->bias, 0, sizeof(double) * (size_t)n);
   for (int h = 0; h < s->m->nhydro; h++) {
     if (!s->m->hydro[h].has_added_mass) continue;
-    int b = s->m->hydro_body[h], i = 0;
-    while (am->body[i] != b) i++;
-    double bias[6];
-    hd_linear_hydro_added_mass(s->m, h, &s->bs[b], s->bs[b].com, am->Ab, bias);
+    int b = s->m->hydro_body[h], ib = hd_ode_world_ibody_of(s->ode, b), i = 0;
+    if (ib < 0) continue;
+    while (am->ib[i] != ib) i++;
+    double at[3], Ab[36], bias[6];
+    hd_ode_world_ibody_com(s->ode, ib, at);
+    hd_linear_hydro_added_mass(s->m, h, &s->bs[b], at, Ab, bias);
     for (int r = 0; r < 6; r++) {
-      W[6 * b + r] += bias[r];
-      added[6 * b + r] += bias[r];
+      am->bias[6 * i + r] += bias[r];
+      for (int c = 0; c < 6; c++) am->A[(size_t)(6 * i + r) * n + 6 * i + c] += Ab[6 * r + c];
     }
-    for (int r = 0; r < 6; r++)
-      for (int c = 0; c < 6; c++) am->A[(size_t)(6 * i + r) * n + 6 * i + c] += am->Ab[6 * r + c];
   }
 }
 
-int hd_added_mass_apply(hd_added_mass *am, hd_sim *s, double *W, double *added) {
+/* Each hydro body's own share -A_b a + bias_b of the solved wrench, moved to
+ * its CM, for its AddMass channels. */
+static void report_shares(const hd_added_mass *am, const hd_sim *s, double *added) {
+  memset(added, 0, sizeof(double) * (size_t)s->m->nbody * 6);
+  for (int h = 0; h < s->m->nhydro; h++) {
+    if (!s->m->hydro[h].has_added_mass) continue;
+    int b = s->m->hydro_body[h], ib = hd_ode_world_ibody_of(s->ode, b), i = 0;
+    if (ib < 0) continue;
+    while (am->ib[i] != ib) i++;
+    double at[3], Ab[36], bias[6], f[6], d[3], fb[6];
+    hd_ode_world_ibody_com(s->ode, ib, at);
+    hd_linear_hydro_added_mass(s->m, h, &s->bs[b], at, Ab, bias);
+    for (int r = 0; r < 6; r++) {
+      f[r] = bias[r];
+      for (int c = 0; c < 6; c++) f[r] -= Ab[6 * r + c] * am->acc[6 * i + c];
+    }
+    for (int k = 0; k < 3; k++) d[k] = at[k] - s->bs[b].com[k];
+    hd_wrench_transfer(f, d, fb);
+    for (int r = 0; r < 6; r++) added[6 * b + r] += fb[r];
+  }
+}
+
+const double *hd_added_mass_apply(hd_added_mass *am, hd_sim *s, const double *W, double *added) {
   int n = am->n;
   double h = s->m->dt;
   /* The integrator's own velocities (they lead the reported state by half a
    * step after the start-up kick, see sim_step.c). */
   read_velocities(am, s, am->u_old);
-  memset(added, 0, sizeof(double) * (size_t)s->m->nbody * 6);
-  assemble_added_mass(am, s, W, added);
+  assemble_added_mass(am, s);
+  memset(am->extra, 0, sizeof(double) * (size_t)hd_ode_world_ibody_count(s->ode) * 6);
+  for (int i = 0; i < am->nb; i++)
+    for (int r = 0; r < 6; r++) am->extra[6 * am->ib[i] + r] = am->bias[6 * i + r];
   hd_ode_world_save(s->ode);
-  if (hd_ode_world_step(s->ode, W, h))
-    return hd_sim_fail(s, HD_ENUMERIC, "ODE step failed in the added-mass probe at t = %.6g s", s->t);
-  read_velocities(am, s, am->u_base);
-  hd_ode_world_restore(s->ode);
-  if (needs_probe(am, s)) {
-    if (probe(am, s, W))
-      return hd_sim_fail(s, HD_ENUMERIC, "ODE step failed in the added-mass probe at t = %.6g s", s->t);
-  } else {
-    rotate_response(am, s, 1);
+  if (step_and_read(am, s, W, am->u_base) || (needs_probe(am, s) ? probe(am, s, W) : (rotate_response(am, s, 1), 0))) {
+    hd_sim_fail(s, HD_ENUMERIC, "ODE step failed in the added-mass probe at t = %.6g s", s->t);
+    return NULL;
   }
   for (int r = 0; r < n; r++) {
     double acc = 0;
@@ -256,12 +283,18 @@ int hd_added_mass_apply(hd_added_mass *am, hd_sim *s, double *W, double *added) 
     am->rhs[r] = -acc;
   }
   lapack_int info = LAPACKE_dgesv_work(LAPACK_COL_MAJOR, n, 1, am->Msys, n, am->ipiv, am->rhs, n);
-  if (info != 0)
-    return hd_sim_fail(s, HD_ENUMERIC, "added-mass system is singular at t = %.6g s", s->t);
+  if (info != 0) {
+    hd_sim_fail(s, HD_ENUMERIC, "added-mass system is singular at t = %.6g s", s->t);
+    return NULL;
+  }
+  /* The step's accelerations, (u(W + f) - u_old) / h with u(W + f) = u_base + P f. */
+  for (int r = 0; r < n; r++) {
+    double pf = 0;
+    for (int c = 0; c < n; c++) pf += am->P[r + (size_t)n * c] * am->rhs[c];
+    am->acc[r] = (am->u_base[r] + pf - am->u_old[r]) / h;
+  }
   for (int i = 0; i < am->nb; i++)
-    for (int c = 0; c < 6; c++) {
-      added[6 * am->body[i] + c] += am->rhs[6 * i + c];
-      W[6 * am->body[i] + c] += am->rhs[6 * i + c];
-    }
-  return HD_OK;
+    for (int r = 0; r < 6; r++) am->extra[6 * am->ib[i] + r] += am->rhs[6 * i + r];
+  report_shares(am, s, added);
+  return am->extra;
 }

@@ -172,7 +172,7 @@ void hd_channels_update(hd_channels *c, const hd_sim *s) {
         v = wrench_at_origin(b, s->mod[h->module].wrench + 6 * h->body, h->comp);
         break;
       case CH_ADDED:
-        v = wrench_at_origin(b, s->wrench_added + 6 * h->body, h->comp);
+        v = wrench_at_origin(b, s->added_out + 6 * h->body, h->comp);
         break;
     }
     c->value[i] = v;

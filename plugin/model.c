@@ -1,10 +1,13 @@
 /* hd_model lifetime: load (file or text) -> YAML tree -> overrides -> compile. */
+#define _POSIX_C_SOURCE 200809L
+
 #include "hydrode/hd_model.h"
 
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "hydrode/hd_error.h"
 #include "plugin/scene.h"
@@ -85,6 +88,13 @@ hd_model *hd_model_load(const char *path, const char *const *overrides, int nove
   FILE *f = fopen(path, "rb");
   if (!f) {
     set_err(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+    return NULL;
+  }
+  /* fopen succeeds on a directory and its ftell is file-system dependent. */
+  struct stat st;
+  if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+    fclose(f);
+    set_err(err, errlen, "%s: %s", path, "is a directory, not a scene file");
     return NULL;
   }
   char *text;

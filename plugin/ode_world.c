@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "bodies/composite.h"
 #include "bodies/spatial.h"
 
 #ifndef dDOUBLE
@@ -17,26 +18,37 @@ _Static_assert(sizeof(dReal) == sizeof(double), "ODE must be double precision");
 
 struct hd_ode_world {
   const hd_model *m;
+  hd_clusters cl;         /* the groups integrated as one ODE body each */
+  int nib;                /* ODE bodies */
+  int *ib_cluster;        /* cluster of each ODE body */
+  int *cluster_ib;        /* ODE body of each cluster, -1 if grounded */
   dWorldID world;
-  dBodyID *body;
-  dJointID *joint;
-  double *snap;   /* 13 per body: pos, quat, linvel, angvel */
+  dBodyID *body;          /* per ODE body */
+  dJointID *joint;        /* per model joint (0 when welded away) */
+  hd_body_state *ground;  /* initial states, kept for grounded bodies */
+  double *snap;           /* 13 per ODE body: pos, quat, linvel, angvel */
 };
 
-static void place_body(dBodyID b, const hd_body_state *s) {
-  dBodySetPosition(b, s->com[0], s->com[1], s->com[2]);
-  dQuaternion q = {s->quat[0], s->quat[1], s->quat[2], s->quat[3]};
-  dBodySetQuaternion(b, q);
-  dBodySetLinearVel(b, s->vel[0], s->vel[1], s->vel[2]);
-  dBodySetAngularVel(b, s->omega[0], s->omega[1], s->omega[2]);
+static void place_body(dBodyID b, const double com[3], const double q[4], const double v[3],
+                       const double w[3]) {
+  dBodySetPosition(b, com[0], com[1], com[2]);
+  dQuaternion dq = {q[0], q[1], q[2], q[3]};
+  dBodySetQuaternion(b, dq);
+  dBodySetLinearVel(b, v[0], v[1], v[2]);
+  dBodySetAngularVel(b, w[0], w[1], w[2]);
 }
 
-static dBodyID joint_body(const hd_ode_world *w, int i) {
-  return i == HD_WORLD ? 0 : w->body[i];
+static dBodyID joint_body(const hd_ode_world *w, int b) {
+  if (b == HD_WORLD) return 0;
+  int ib = w->cluster_ib[w->cl.cluster_of[b]];
+  return ib < 0 ? 0 : w->body[ib];
 }
 
 static int build_joint(hd_ode_world *w, int j, const hd_body_state *init) {
   const hd_joint_def *jd = &w->m->joint[j];
+  if (jd->type == HD_JOINT_FIXED && w->m->fixed_joints == HD_FIXED_WELD) return HD_OK;
+  dBodyID b1 = joint_body(w, jd->body1), b2 = joint_body(w, jd->body2);
+  if (!b1 && !b2) return HD_OK; /* both grounded: nothing moves */
   int ref = jd->body1 != HD_WORLD ? jd->body1 : jd->body2;
   const hd_body_state *s = &init[ref];
   double anchor[3], axis[3];
@@ -55,7 +67,7 @@ static int build_joint(hd_ode_world *w, int j, const hd_body_state *init) {
       break;
   }
   if (!id) return HD_ENOMEM;
-  dJointAttach(id, joint_body(w, jd->body1), joint_body(w, jd->body2));
+  dJointAttach(id, b1, b2);
   if (jd->type == HD_JOINT_FIXED) {
     dJointSetFixed(id);
   } else if (jd->type == HD_JOINT_HINGE) {
@@ -68,41 +80,61 @@ static int build_joint(hd_ode_world *w, int j, const hd_body_state *init) {
   return HD_OK;
 }
 
+/* Composite CM state of cluster c from the (rigidly consistent) state of
+ * its first member. */
+static void cluster_state(const hd_cluster *c, const hd_body_state *member, double com[3],
+                          double v[3]) {
+  hd_body_state_point(member, c->com, com);
+  hd_body_state_point_velocity(member, com, v);
+}
+
 hd_ode_world *hd_ode_world_create(const hd_model *m, const hd_body_state *init, char *err,
                                   size_t errlen) {
   hd_ode_world *w = calloc(1, sizeof *w);
   if (!w) return NULL;
   w->m = m;
+  hd_grouping how = m->fixed_joints == HD_FIXED_WELD ? HD_GROUP_FIXED : HD_GROUP_NONE;
+  if (hd_clusters_build(m, how, &w->cl)) goto nomem;
+  int nc = w->cl.ncluster;
+  w->ib_cluster = malloc(sizeof(int) * (size_t)nc);
+  w->cluster_ib = malloc(sizeof(int) * (size_t)nc);
+  w->body = calloc((size_t)nc, sizeof(dBodyID));
+  w->joint = calloc((size_t)(m->njoint ? m->njoint : 1), sizeof(dJointID));
+  w->snap = calloc((size_t)nc * 13, sizeof(double));
+  w->ground = malloc(sizeof(hd_body_state) * (size_t)m->nbody);
+  if (!w->ib_cluster || !w->cluster_ib || !w->body || !w->joint || !w->snap || !w->ground) goto nomem;
+  memcpy(w->ground, init, sizeof(hd_body_state) * (size_t)m->nbody);
   /* ODE keeps a process-wide reference count for its own tables; one
    * init/close pair per world keeps two sims independent. */
   dInitODE2(0);
   w->world = dWorldCreate();
   dWorldSetGravity(w->world, 0, 0, 0); /* gravity is a force module */
   dWorldSetAutoDisableFlag(w->world, 0);
-  w->body = calloc((size_t)m->nbody, sizeof(dBodyID));
-  w->joint = calloc((size_t)(m->njoint ? m->njoint : 1), sizeof(dJointID));
-  w->snap = calloc((size_t)m->nbody * 13, sizeof(double));
-  if (!w->body || !w->joint || !w->snap) {
-    hd_ode_world_destroy(w);
-    return NULL;
-  }
-  for (int b = 0; b < m->nbody; b++) {
-    const hd_body_def *bd = &m->body[b];
-    w->body[b] = dBodyCreate(w->world);
+  for (int c = 0; c < nc; c++) {
+    const hd_cluster *cl = &w->cl.cluster[c];
+    w->cluster_ib[c] = -1;
+    if (cl->grounded) continue;
+    int ib = w->nib++;
+    w->cluster_ib[c] = ib;
+    w->ib_cluster[ib] = c;
+    w->body[ib] = dBodyCreate(w->world);
     dMass mass;
-    const double *I = bd->inertia;
-    dMassSetParameters(&mass, bd->mass, 0, 0, 0, I[0], I[4], I[8], I[1], I[2], I[5]);
+    const double *I = cl->inertia;
+    dMassSetParameters(&mass, cl->mass, 0, 0, 0, I[0], I[4], I[8], I[1], I[2], I[5]);
     if (!dMassCheck(&mass)) {
-      snprintf(err, errlen, "body '%s': ODE rejects its mass properties", bd->name);
+      snprintf(err, errlen, "body '%s': ODE rejects its mass properties", m->body[cl->member[0]].name);
       hd_ode_world_destroy(w);
       return NULL;
     }
-    dBodySetMass(w->body[b], &mass);
+    dBodySetMass(w->body[ib], &mass);
     /* Explicit gyroscopic torque: ODE's implicit mode would make the step's
      * response to a wrench depend on the angular velocity, and the added-mass
      * probe needs a response that depends on the configuration only. */
-    dBodySetGyroscopicMode(w->body[b], 0);
-    place_body(w->body[b], &init[b]);
+    dBodySetGyroscopicMode(w->body[ib], 0);
+    const hd_body_state *s0 = &init[cl->member[0]];
+    double com[3], v[3];
+    cluster_state(cl, s0, com, v);
+    place_body(w->body[ib], com, s0->quat, v, s0->omega);
   }
   for (int j = 0; j < m->njoint; j++) {
     if (build_joint(w, j, init)) {
@@ -112,6 +144,10 @@ hd_ode_world *hd_ode_world_create(const hd_model *m, const hd_body_state *init, 
     }
   }
   return w;
+nomem:
+  snprintf(err, errlen, "out of memory (ODE world)");
+  hd_ode_world_destroy(w);
+  return NULL;
 }
 
 void hd_ode_world_destroy(hd_ode_world *w) {
@@ -120,52 +156,72 @@ void hd_ode_world_destroy(hd_ode_world *w) {
     dWorldDestroy(w->world); /* frees its bodies and joints */
     dCloseODE();
   }
+  hd_clusters_free(&w->cl);
+  free(w->ib_cluster);
+  free(w->cluster_ib);
   free(w->body);
   free(w->joint);
   free(w->snap);
+  free(w->ground);
   free(w);
 }
 
-void hd_ode_world_set_states(hd_ode_world *w, const hd_body_state *s) {
-  for (int b = 0; b < w->m->nbody; b++) place_body(w->body[b], &s[b]);
+int hd_ode_world_ibody_count(const hd_ode_world *w) { return w->nib; }
+
+int hd_ode_world_ibody_of(const hd_ode_world *w, int b) { return w->cluster_ib[w->cl.cluster_of[b]]; }
+
+int hd_ode_world_ibody_member(const hd_ode_world *w, int ib) {
+  return w->cl.cluster[w->ib_cluster[ib]].member[0];
 }
 
-void hd_ode_world_get_states(const hd_ode_world *w, hd_body_state *s) {
-  for (int b = 0; b < w->m->nbody; b++) {
-    dBodyID id = w->body[b];
-    const dReal *p = dBodyGetPosition(id), *q = dBodyGetQuaternion(id);
-    const dReal *v = dBodyGetLinearVel(id), *om = dBodyGetAngularVel(id);
-    hd_body_state *o = &s[b];
-    for (int d = 0; d < 3; d++) {
-      o->com[d] = p[d];
-      o->vel[d] = v[d];
-      o->omega[d] = om[d];
+void hd_ode_world_ibody_mass(const hd_ode_world *w, int ib, double *mass, double *inertia) {
+  const hd_cluster *c = &w->cl.cluster[w->ib_cluster[ib]];
+  *mass = c->mass;
+  *inertia = (c->inertia[0] + c->inertia[4] + c->inertia[8]) / 3.0;
+}
+
+void hd_ode_world_ibody_com(const hd_ode_world *w, int ib, double com[3]) {
+  memcpy(com, dBodyGetPosition(w->body[ib]), 3 * sizeof(double));
+}
+
+void hd_ode_world_get_states(const hd_ode_world *w, const double *vel, hd_body_state *s) {
+  for (int c = 0; c < w->cl.ncluster; c++) {
+    const hd_cluster *cl = &w->cl.cluster[c];
+    int ib = w->cluster_ib[c];
+    if (ib < 0) {
+      for (int k = 0; k < cl->nmember; k++) s[cl->member[k]] = w->ground[cl->member[k]];
+      continue;
     }
-    for (int d = 0; d < 4; d++) o->quat[d] = q[d];
-    hd_quat_to_mat(o->quat, o->R);
-    double rc[3];
-    hd_mat3_vec(o->R, w->m->body[b].com, rc);
-    for (int d = 0; d < 3; d++) o->origin[d] = o->com[d] - rc[d];
+    dBodyID id = w->body[ib];
+    const dReal *p = dBodyGetPosition(id), *q = dBodyGetQuaternion(id);
+    const dReal *v = vel ? vel + 6 * ib : dBodyGetLinearVel(id);
+    const dReal *om = vel ? vel + 6 * ib + 3 : dBodyGetAngularVel(id);
+    double qn[4] = {q[0], q[1], q[2], q[3]};
+    hd_quat_normalize(qn);
+    for (int k = 0; k < cl->nmember; k++) {
+      int b = cl->member[k];
+      hd_cluster_member_state(cl, &w->m->body[b], p, qn, v, om, &s[b]);
+    }
   }
 }
 
-void hd_ode_world_get_velocity(const hd_ode_world *w, int b, double v[6]) {
-  const dReal *l = dBodyGetLinearVel(w->body[b]), *a = dBodyGetAngularVel(w->body[b]);
+void hd_ode_world_get_velocity(const hd_ode_world *w, int ib, double v[6]) {
+  const dReal *l = dBodyGetLinearVel(w->body[ib]), *a = dBodyGetAngularVel(w->body[ib]);
   for (int d = 0; d < 3; d++) {
     v[d] = l[d];
     v[3 + d] = a[d];
   }
 }
 
-void hd_ode_world_set_velocity(hd_ode_world *w, int b, const double v[6]) {
-  dBodySetLinearVel(w->body[b], v[0], v[1], v[2]);
-  dBodySetAngularVel(w->body[b], v[3], v[4], v[5]);
+void hd_ode_world_set_velocity(hd_ode_world *w, int ib, const double v[6]) {
+  dBodySetLinearVel(w->body[ib], v[0], v[1], v[2]);
+  dBodySetAngularVel(w->body[ib], v[3], v[4], v[5]);
 }
 
 void hd_ode_world_save(hd_ode_world *w) {
-  for (int b = 0; b < w->m->nbody; b++) {
-    dBodyID id = w->body[b];
-    double *o = w->snap + 13 * b;
+  for (int ib = 0; ib < w->nib; ib++) {
+    dBodyID id = w->body[ib];
+    double *o = w->snap + 13 * ib;
     memcpy(o, dBodyGetPosition(id), 3 * sizeof(double));
     memcpy(o + 3, dBodyGetQuaternion(id), 4 * sizeof(double));
     memcpy(o + 7, dBodyGetLinearVel(id), 3 * sizeof(double));
@@ -174,21 +230,16 @@ void hd_ode_world_save(hd_ode_world *w) {
 }
 
 void hd_ode_world_restore(hd_ode_world *w) {
-  for (int b = 0; b < w->m->nbody; b++) {
-    dBodyID id = w->body[b];
-    const double *o = w->snap + 13 * b;
-    dBodySetPosition(id, o[0], o[1], o[2]);
-    dQuaternion q = {o[3], o[4], o[5], o[6]};
-    dBodySetQuaternion(id, q);
-    dBodySetLinearVel(id, o[7], o[8], o[9]);
-    dBodySetAngularVel(id, o[10], o[11], o[12]);
+  for (int ib = 0; ib < w->nib; ib++) {
+    const double *o = w->snap + 13 * ib;
+    place_body(w->body[ib], o, o + 3, o + 7, o + 10);
   }
 }
 
 static void add_joint_springs(hd_ode_world *w) {
   for (int j = 0; j < w->m->njoint; j++) {
     const hd_joint_def *jd = &w->m->joint[j];
-    if (jd->stiffness == 0 && jd->damping == 0) continue;
+    if (!w->joint[j] || (jd->stiffness == 0 && jd->damping == 0)) continue;
     if (jd->type == HD_JOINT_HINGE) {
       double th = dJointGetHingeAngle(w->joint[j]), thd = dJointGetHingeAngleRate(w->joint[j]);
       dJointAddHingeTorque(w->joint[j], -jd->stiffness * th - jd->damping * thd);
@@ -199,12 +250,25 @@ static void add_joint_springs(hd_ode_world *w) {
   }
 }
 
-int hd_ode_world_step(hd_ode_world *w, const double *wrench, double dt) {
+int hd_ode_world_step(hd_ode_world *w, const hd_body_state *bodies, const double *wrench,
+                      const double *extra, double dt) {
   for (int b = 0; b < w->m->nbody; b++) {
-    const double *f = wrench + 6 * b;
-    dBodyAddForce(w->body[b], f[0], f[1], f[2]);
-    dBodyAddTorque(w->body[b], f[3], f[4], f[5]);
+    int ib = hd_ode_world_ibody_of(w, b);
+    if (ib < 0) continue;
+    /* A member's wrench moves to its ODE body's CM. */
+    const dReal *c = dBodyGetPosition(w->body[ib]);
+    double d[3] = {bodies[b].com[0] - c[0], bodies[b].com[1] - c[1], bodies[b].com[2] - c[2]};
+    double f[6];
+    hd_wrench_transfer(wrench + 6 * b, d, f);
+    dBodyAddForce(w->body[ib], f[0], f[1], f[2]);
+    dBodyAddTorque(w->body[ib], f[3], f[4], f[5]);
   }
+  if (extra)
+    for (int ib = 0; ib < w->nib; ib++) {
+      const double *f = extra + 6 * ib;
+      dBodyAddForce(w->body[ib], f[0], f[1], f[2]);
+      dBodyAddTorque(w->body[ib], f[3], f[4], f[5]);
+    }
   add_joint_springs(w);
   /* dWorldStep (not QuickStep): a direct solve of the constraint forces, so
    * the step is exactly affine in the applied wrenches, which the added-mass

@@ -1,7 +1,14 @@
 /* The thin adapter between hydrode and ODE: the only code that includes
  * <ode/ode.h>. It builds ODE bodies and joints from the model, steps them
  * under given wrenches and saves / restores their states, which the
- * added-mass probe needs. Its interface speaks plain doubles. */
+ * added-mass probe needs. Its interface speaks plain doubles.
+ *
+ * Model bodies and ODE bodies: with fixed_joints = weld, every group of
+ * model bodies welded by fixed joints is ONE ODE body (composite mass
+ * properties, at the group's CM), as ODE's manual advises; a group welded
+ * to the world has no ODE body at all. The force modules keep seeing each
+ * model body: its kinematics follow from its ODE body's. "ibody" below is an
+ * ODE (integration) body index. */
 #ifndef HYDRODE_PLUGIN_ODE_WORLD_H
 #define HYDRODE_PLUGIN_ODE_WORLD_H
 
@@ -10,28 +17,39 @@
 
 typedef struct hd_ode_world hd_ode_world;
 
-/* Bodies placed at `init` (one state per body); joints built at that pose. */
+/* Bodies placed at `init` (one state per model body, rigidly consistent
+ * within each welded group); joints built at that pose. */
 hd_ode_world *hd_ode_world_create(const hd_model *m, const hd_body_state *init, char *err,
                                   size_t errlen);
 void hd_ode_world_destroy(hd_ode_world *w);
 
-/* Put every body at the given states (used by reset). */
-void hd_ode_world_set_states(hd_ode_world *w, const hd_body_state *s);
-/* Read every body's kinematics. */
-void hd_ode_world_get_states(const hd_ode_world *w, hd_body_state *s);
-/* Linear and angular velocity of body b (6 doubles, CM, inertial). */
-void hd_ode_world_get_velocity(const hd_ode_world *w, int b, double v[6]);
+/* Number of ODE bodies; the ODE body of model body b (-1 if grounded); one
+ * model body of ODE body i (its orientation is the ODE body's). */
+int hd_ode_world_ibody_count(const hd_ode_world *w);
+int hd_ode_world_ibody_of(const hd_ode_world *w, int body);
+int hd_ode_world_ibody_member(const hd_ode_world *w, int ibody);
+/* Mass (kg) and mean principal inertia (kg m^2) of ODE body i. */
+void hd_ode_world_ibody_mass(const hd_ode_world *w, int ibody, double *mass, double *inertia);
+/* Current CM of ODE body i (m, inertial). */
+void hd_ode_world_ibody_com(const hd_ode_world *w, int ibody, double com[3]);
 
-/* Set body b's linear and angular velocity (6 doubles, CM, inertial). */
-void hd_ode_world_set_velocity(hd_ode_world *w, int b, const double v[6]);
+/* Read every model body's kinematics. `vel` (6 per ODE body: CM velocity,
+ * angular velocity) replaces ODE's own velocities when not NULL. */
+void hd_ode_world_get_states(const hd_ode_world *w, const double *vel, hd_body_state *s);
+/* Linear and angular velocity of ODE body i (6 doubles, its CM, inertial). */
+void hd_ode_world_get_velocity(const hd_ode_world *w, int ibody, double v[6]);
+void hd_ode_world_set_velocity(hd_ode_world *w, int ibody, const double v[6]);
 
-/* Snapshot of every body's position, orientation and velocities; restore
- * puts them back bit for bit. */
+/* Snapshot of every ODE body's position, orientation and velocities;
+ * restore puts them back bit for bit. */
 void hd_ode_world_save(hd_ode_world *w);
 void hd_ode_world_restore(hd_ode_world *w);
 
-/* One ODE step of dt with wrench (6 per body: force, moment about the CM,
- * inertial) plus the joints' own springs and dampers. 0 or HD_ENUMERIC. */
-int hd_ode_world_step(hd_ode_world *w, const double *wrench, double dt);
+/* One ODE step of dt. `wrench`: 6 per MODEL body (force, moment about that
+ * body's CM, inertial), at the kinematics `bodies`; `extra`: 6 per ODE body
+ * about its CM, or NULL. Joint springs and dampers are added here.
+ * 0 or HD_ENUMERIC. */
+int hd_ode_world_step(hd_ode_world *w, const hd_body_state *bodies, const double *wrench,
+                      const double *extra, double dt);
 
 #endif

@@ -341,7 +341,7 @@ static int get_matrix6(const sc *c, const hd_ynode *map, const char *path, const
 
 static int compile_simulation(const sc *c, const hd_ynode *root, hd_model *m) {
   static const char *const keys[] = {"dt", "duration", "formulation", "platform",
-                                     "added_mass_probe_angle", NULL};
+                                     "added_mass_probe_angle", "fixed_joints", NULL};
   const hd_ynode *s = hd_ynode_get(root, "simulation");
   const char *p = "simulation";
   double probe = 0.2;
@@ -361,6 +361,14 @@ static int compile_simulation(const sc *c, const hd_ynode *root, hd_model *m) {
                            "multibody or single-body", &form)))
     return rc;
   m->formulation = (hd_formulation)form;
+  /* Listed in hd_fixed_joints order. */
+  static const char *const fixed[] = {"weld", "constraint", NULL};
+  const hd_ynode *fj = hd_ynode_get(s, "fixed_joints");
+  int fmode = HD_FIXED_WELD;
+  if (fj && (rc = as_choice(c, fj, "simulation.fixed_joints", "fixed_joints", fixed,
+                            "weld or constraint", &fmode)))
+    return rc;
+  m->fixed_joints = (hd_fixed_joints)fmode;
   return 0;
 }
 

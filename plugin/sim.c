@@ -1,5 +1,6 @@
 /* hd_sim lifecycle, accessors and the force-module registry. */
 #include <hydrode/hd_error.h>
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -50,6 +51,14 @@ static int module_add(hd_sim *s, const hd_force_ops *ops, void *user, int acts_o
     }
   }
   md->nx = ops->nstate ? ops->nstate(md->self) : 0;
+  /* A negative count would later size a memset; states need a derivative. */
+  if (md->nx < 0 || (md->nx > 0 && !ops->derivative)) {
+    int nx = md->nx;
+    if (ops->destroy) ops->destroy(md->self);
+    free(md->wrench);
+    return nx < 0 ? hd_sim_fail(s, HD_EINVAL, "force module '%s': nstate returned %d", ops->name, nx)
+                  : hd_sim_fail(s, HD_EINVAL, "force module '%s': has states but no derivative", ops->name);
+  }
   md->xoff = s->nx;
   s->nmod++;
   if (md->nx > 0) {
@@ -113,10 +122,16 @@ hd_sim *hd_sim_create(const hd_model *m, char *err, size_t errlen) {
   s->wrench_sum = calloc(nb * 6, sizeof(double));
   s->wrench_scratch = calloc(nb * 6, sizeof(double));
   s->wrench_kick = calloc(nb * 6, sizeof(double));
+  s->vhalf = calloc(nb * 6, sizeof(double));
+  s->vsync = calloc(nb * 6, sizeof(double));
+  s->ibacc = calloc(nb * 6, sizeof(double));
+  s->ibacc_prev = calloc(nb * 6, sizeof(double));
+  s->added_prev = calloc(nb * 6, sizeof(double));
+  s->added_out = calloc(nb * 6, sizeof(double));
   s->wrench_added = calloc(nb * 6, sizeof(double));
   s->wrench_total = calloc(nb * 6, sizeof(double));
   s->cmd = calloc(nb * 6, sizeof(double));
-  if (!s->bs || !s->bs_prev || !s->bs0 || !s->bs_tmp || !s->acc || !s->wrench_sum || !s->wrench_scratch || !s->wrench_kick ||
+  if (!s->bs || !s->bs_prev || !s->bs0 || !s->bs_tmp || !s->acc || !s->wrench_sum || !s->wrench_scratch || !s->wrench_kick || !s->vhalf || !s->vsync || !s->ibacc || !s->ibacc_prev || !s->added_prev || !s->added_out ||
       !s->wrench_added || !s->wrench_total || !s->cmd) {
     set_err(err, errlen, "out of memory");
     hd_sim_destroy(s);
@@ -158,6 +173,12 @@ void hd_sim_destroy(hd_sim *s) {
   free(s->wrench_sum);
   free(s->wrench_scratch);
   free(s->wrench_kick);
+  free(s->vhalf);
+  free(s->vsync);
+  free(s->ibacc);
+  free(s->ibacc_prev);
+  free(s->added_prev);
+  free(s->added_out);
   free(s->wrench_added);
   free(s->wrench_total);
   free(s->cmd);
@@ -178,6 +199,7 @@ int hd_sim_reset(hd_sim *s) {
   memcpy(s->bs_prev, s->bs0, nb * sizeof(hd_body_state));
   memset(s->acc, 0, nb * 6 * sizeof(double));
   memset(s->wrench_added, 0, nb * 6 * sizeof(double));
+  memset(s->added_out, 0, nb * 6 * sizeof(double));
   memset(s->wrench_total, 0, nb * 6 * sizeof(double));
   memset(s->cmd, 0, nb * 6 * sizeof(double));
   s->cmd_version++;
@@ -199,8 +221,6 @@ int hd_sim_add_force(hd_sim *s, const hd_force_ops *ops, void *user) {
   if (!s || !ops || !ops->name || !ops->compute) return HD_EINVAL;
   if (s->started)
     return hd_sim_fail(s, HD_ESTATE, "force module '%s': add it before the first step", ops->name);
-  if (ops->nstate && !ops->derivative)
-    return hd_sim_fail(s, HD_EINVAL, "force module '%s': has states but no derivative", ops->name);
   int rc = module_add(s, ops, user, 1);
   if (rc) return rc;
   char msg[256];
@@ -210,18 +230,22 @@ int hd_sim_add_force(hd_sim *s, const hd_force_ops *ops, void *user) {
 }
 
 int hd_sim_set_controller(hd_sim *s, hd_controller_fn fn, void *user, double interval) {
-  if (!s) return HD_EINVAL;
+  if (!s || isnan(interval)) return HD_EINVAL;
   s->ctrl = fn;
   s->ctrl_user = user;
-  long every = interval > 0 ? lround(interval / s->m->dt) : 1;
+  /* lround of a step count beyond long is undefined: clamp (= never). */
+  double steps = interval > 0 ? interval / s->m->dt : 1;
+  long every = steps >= (double)LONG_MAX ? LONG_MAX : lround(steps);
   s->ctrl_every = every < 1 ? 1 : every;
   return HD_OK;
 }
 
 int hd_sim_set_command_wrench(hd_sim *s, int body, const double w[6]) {
   if (!s || !w || body < 0 || body >= s->m->nbody) return HD_EINVAL;
-  for (int i = 0; i < 6; i++) {
+  /* Check all six first: a rejected command must leave the held one intact. */
+  for (int i = 0; i < 6; i++)
     if (!isfinite(w[i])) return HD_EINVAL;
+  for (int i = 0; i < 6; i++) {
     if (s->cmd[6 * body + i] != w[i]) {
       s->cmd[6 * body + i] = w[i];
       s->cmd_version++;

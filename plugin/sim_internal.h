@@ -43,6 +43,12 @@ struct hd_sim {
   double *wrench_sum;      /* 6 per body: sum of the modules (scratch) */
   double *wrench_scratch;  /* 6 per body: one module's wrench while summing */
   double *wrench_kick;     /* 6 per body: scratch of the start-up half-step kick */
+  double *vhalf;           /* 6 per ODE body: ODE's velocity before the last step, v(t - h/2) */
+  double *vsync;           /* 6 per ODE body: velocity estimate at the step's end, v(t) */
+  double *ibacc;           /* 6 per ODE body: acceleration estimate at the step's end */
+  double *ibacc_prev;      /* 6 per ODE body: the last step's centred acceleration */
+  double *added_prev;      /* 6 per body: the last step's added-mass wrench (multibody) */
+  double *added_out;       /* 6 per body: added-mass wrench at the current time (channels) */
   double *wrench_added;    /* 6 per body: implicit added-mass wrench of the last step (at CM) */
   double *wrench_total;    /* 6 per body: everything applied in the last step (at CM) */
   double *cmd;             /* 6 per body: commanded wrench about the frame origin */
@@ -96,13 +102,15 @@ int hd_single_body_reset(hd_sim *s);
 int hd_single_body_step(hd_sim *s);
 
 /* Implicit added mass for the multibody path (added_mass.c). */
-hd_added_mass *hd_added_mass_create(const hd_model *m);
+hd_added_mass *hd_added_mass_create(const hd_model *m, const hd_ode_world *w);
 void hd_added_mass_destroy(hd_added_mass *am);
 void hd_added_mass_invalidate(hd_added_mass *am);
-/* Given the wrench W about to be applied, add to W the added-mass wrench that
- * makes this step equivalent to integrating with (M + A); the part added is
- * also written to `added` (6 per body). */
-int hd_added_mass_apply(hd_added_mass *am, hd_sim *s, double *W, double *added);
+/* Given the wrench W (6 per model body) about to be applied, return the
+ * added-mass wrench per ODE body (the `extra` of hd_ode_world_step) that makes
+ * this step equivalent to integrating with (M + A); each hydro body's share
+ * of it is written to `added` (6 per model body, at its CM). NULL on failure
+ * (message set). The returned array belongs to `am`. */
+const double *hd_added_mass_apply(hd_added_mass *am, hd_sim *s, const double *W, double *added);
 long hd_added_mass_probe_count(const hd_added_mass *am);
 
 /* Continuous sub-states of the multibody path (substates.c): CVODE over one
@@ -116,6 +124,11 @@ int hd_substates_advance(hd_substates *sub, hd_sim *s, double t0, double t1);
 hd_channels *hd_channels_create(const hd_sim *s);
 void hd_channels_destroy(hd_channels *ch);
 void hd_channels_update(hd_channels *ch, const hd_sim *s);
+
+/* Acceleration (linear, angular; 6) of body b's frame origin when it moves
+ * rigidly with a body whose CM is at c with CM acceleration acc6. */
+void hd_sim_origin_acceleration(const hd_body_state *b, const double c[3], const double acc6[6],
+                                double out[6]);
 
 /* Check every body state and the given wrench for non-finite numbers; on
  * trouble fail the sim naming the body. */

@@ -14,10 +14,9 @@ int hd_sim_backend_create(hd_sim *s, char *err, size_t errlen) {
   }
   s->ode = hd_ode_world_create(s->m, s->bs, err, errlen);
   if (!s->ode) return HD_ESCENE;
-  hd_ode_world_set_states(s->ode, s->bs);
   for (int h = 0; h < s->m->nhydro; h++)
     if (s->m->hydro[h].has_added_mass) {
-      s->am = hd_added_mass_create(s->m);
+      s->am = hd_added_mass_create(s->m, s->ode);
       if (!s->am) {
         snprintf(err, errlen, "out of memory (added mass)");
         return HD_ENOMEM;
@@ -61,28 +60,31 @@ int hd_sim_backend_reset(hd_sim *s) {
  * v(-h/2) rather than v(0); started from v(0) the whole history keeps an O(h)
  * phase lag. So the first step after create/reset begins with a half-step kick
  * v(-h/2) = v(0) - (h/2) a(0), where a(0) is measured by one trial step with
- * the full constrained response (added mass included). */
+ * the full constrained response (added mass included).
+ *
+ * ODE's velocity after a step is then v(t - h/2), half a step old: damping
+ * evaluated with it would make the scheme first order again (measured: the
+ * multibody/single-body difference halved, not quartered, with dt). The state
+ * the sim publishes, and the forces see, carries instead the second-order
+ * estimate v(t) = (3 v(t - h/2) - v(t - 3h/2)) / 2. Likewise the step's
+ * centred acceleration a(t - h) = (v(t - h/2) - v(t - 3h/2)) / h, and the
+ * added-mass wrench that goes with it, are published extrapolated to t:
+ * a(t) = 2 a(t - h) - a(t - 2h), so a row's values all belong to its time. */
 static int half_step_kick(hd_sim *s, const double *W) {
-  size_t n6 = (size_t)s->m->nbody * 6;
-  double *Wk = s->wrench_kick;
-  memcpy(Wk, W, n6 * sizeof(double));
-  if (s->am) {
-    int rc = hd_added_mass_apply(s->am, s, Wk, s->wrench_added);
-    if (rc) return rc;
-  }
+  const double *extra = NULL;
+  if (s->am && !(extra = hd_added_mass_apply(s->am, s, W, s->wrench_added))) return HD_ENUMERIC;
+  int nib = hd_ode_world_ibody_count(s->ode);
+  double *v1 = s->wrench_kick; /* 6 per model body >= 6 per ODE body */
   hd_ode_world_save(s->ode);
-  if (hd_ode_world_step(s->ode, Wk, s->m->dt))
+  if (hd_ode_world_step(s->ode, s->bs, W, extra, s->m->dt))
     return hd_sim_fail(s, HD_ENUMERIC, "ODE step failed at t = %.6g s", s->t);
-  for (int b = 0; b < s->m->nbody; b++) hd_ode_world_get_velocity(s->ode, b, Wk + 6 * b);
+  for (int i = 0; i < nib; i++) hd_ode_world_get_velocity(s->ode, i, v1 + 6 * i);
   hd_ode_world_restore(s->ode);
-  for (int b = 0; b < s->m->nbody; b++) {
-    const hd_body_state *bs = &s->bs[b];
-    double v[6];
-    for (int d = 0; d < 3; d++) {
-      v[d] = bs->vel[d] - 0.5 * (Wk[6 * b + d] - bs->vel[d]);
-      v[3 + d] = bs->omega[d] - 0.5 * (Wk[6 * b + 3 + d] - bs->omega[d]);
-    }
-    hd_ode_world_set_velocity(s->ode, b, v);
+  for (int i = 0; i < nib; i++) {
+    double *v0 = s->vhalf + 6 * i;
+    hd_ode_world_get_velocity(s->ode, i, v0);
+    for (int d = 0; d < 6; d++) v0[d] -= 0.5 * (v1[6 * i + d] - v0[d]);
+    hd_ode_world_set_velocity(s->ode, i, v0);
   }
   return HD_OK;
 }
@@ -100,18 +102,46 @@ int hd_sim_step_multibody(hd_sim *s) {
   rc = hd_sim_check_finite(s, s->bs, W);
   if (rc) return rc;
   if (s->nstep == 0 && (rc = half_step_kick(s, W))) return rc;
+  const double *extra = NULL;
   if (s->am) {
-    rc = hd_added_mass_apply(s->am, s, W, s->wrench_added);
-    if (rc) return rc;
+    if (!(extra = hd_added_mass_apply(s->am, s, W, s->wrench_added))) return HD_ENUMERIC;
   } else {
     memset(s->wrench_added, 0, n6 * sizeof(double));
   }
-  if (hd_ode_world_step(s->ode, W, s->m->dt))
+  if (hd_ode_world_step(s->ode, s->bs, W, extra, s->m->dt))
     return hd_sim_fail(s, HD_ENUMERIC, "ODE step failed at t = %.6g s", s->t);
-  hd_ode_world_get_states(s->ode, s->bs_tmp);
+  for (size_t k = 0; k < n6; k++) W[k] += s->wrench_added[k]; /* what was applied, for hd_sim_body_wrench */
+  int first = s->nstep == 0;
+  for (int i = 0; i < hd_ode_world_ibody_count(s->ode); i++) {
+    double vh[6];
+    hd_ode_world_get_velocity(s->ode, i, vh);
+    for (int d = 0; d < 6; d++) {
+      int k = 6 * i + d;
+      double a = (vh[d] - s->vhalf[k]) / s->m->dt;
+      s->ibacc[k] = first ? a : 2 * a - s->ibacc_prev[k];
+      s->ibacc_prev[k] = a;
+      s->vsync[k] = 1.5 * vh[d] - 0.5 * s->vhalf[k];
+      s->vhalf[k] = vh[d];
+    }
+  }
+  for (size_t k = 0; k < n6; k++) {
+    s->added_out[k] = first ? s->wrench_added[k] : 2 * s->wrench_added[k] - s->added_prev[k];
+    s->added_prev[k] = s->wrench_added[k];
+  }
+  hd_ode_world_get_states(s->ode, s->vsync, s->bs_tmp);
   rc = hd_sim_check_finite(s, s->bs_tmp, NULL);
   if (rc) return rc;
   memcpy(s->bs, s->bs_tmp, (size_t)s->m->nbody * sizeof(hd_body_state));
+  for (int b = 0; b < s->m->nbody; b++) {
+    int ib = hd_ode_world_ibody_of(s->ode, b);
+    if (ib < 0) {
+      memset(s->acc + 6 * b, 0, 6 * sizeof(double));
+      continue;
+    }
+    double c[3];
+    hd_ode_world_ibody_com(s->ode, ib, c);
+    hd_sim_origin_acceleration(&s->bs[b], c, s->ibacc + 6 * ib, s->acc + 6 * b);
+  }
   if (s->sub) {
     rc = hd_substates_advance(s->sub, s, s->t, s->t + s->m->dt);
     if (rc) return rc;
@@ -119,20 +149,16 @@ int hd_sim_step_multibody(hd_sim *s) {
   return HD_OK;
 }
 
-static void origin_velocity(const hd_body_state *b, double v[3]) {
-  hd_body_state_point_velocity(b, b->origin, v);
-}
-
-static void update_accelerations(hd_sim *s) {
-  double h = s->m->dt;
-  for (int b = 0; b < s->m->nbody; b++) {
-    double v0[3], v1[3];
-    origin_velocity(&s->bs_prev[b], v0);
-    origin_velocity(&s->bs[b], v1);
-    for (int d = 0; d < 3; d++) {
-      s->acc[6 * b + d] = (v1[d] - v0[d]) / h;
-      s->acc[6 * b + 3 + d] = (s->bs[b].omega[d] - s->bs_prev[b].omega[d]) / h;
-    }
+void hd_sim_origin_acceleration(const hd_body_state *b, const double c[3], const double acc6[6],
+                                double out[6]) {
+  double r[3] = {b->origin[0] - c[0], b->origin[1] - c[1], b->origin[2] - c[2]};
+  double axr[3], wr[3], wwr[3];
+  hd_cross(acc6 + 3, r, axr);
+  hd_cross(b->omega, r, wr);
+  hd_cross(b->omega, wr, wwr);
+  for (int d = 0; d < 3; d++) {
+    out[d] = acc6[d] + axr[d] + wwr[d];
+    out[3 + d] = acc6[3 + d];
   }
 }
 
@@ -161,7 +187,6 @@ int hd_sim_step(hd_sim *s) {
   }
   s->nstep++;
   s->t = (double)s->nstep * s->m->dt;
-  update_accelerations(s);
   rc = hd_sim_record_forces(s);
   if (rc) {
     s->failed = 1;

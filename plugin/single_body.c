@@ -141,7 +141,7 @@ hd_single_body *hd_single_body_create(hd_sim *s, char *err, size_t errlen) {
   hd_single_body *sb = calloc(1, sizeof *sb);
   if (!sb) return NULL;
   sb->sim = s;
-  if (hd_clusters_build(s->m, 1, &sb->cl)) goto nomem;
+  if (hd_clusters_build(s->m, HD_GROUP_FIXED, &sb->cl)) goto nomem;
   sb->free_cluster = malloc(sizeof(int) * (size_t)sb->cl.ncluster);
   if (!sb->free_cluster) goto nomem;
   for (int c = 0; c < sb->cl.ncluster; c++)
@@ -244,7 +244,13 @@ int hd_single_body_step(hd_sim *s) {
         }
       }
       for (int r = 0; r < 6; r++) s->wrench_total[6 * b + r] += s->wrench_added[6 * b + r];
+      hd_sim_origin_acceleration(&s->bs[b], yc, a, s->acc + 6 * b);
     }
   }
+  memcpy(s->added_out, s->wrench_added, n6 * sizeof(double));
+  for (int c = 0; c < sb->cl.ncluster; c++)
+    if (sb->cl.cluster[c].grounded)
+      for (int k = 0; k < sb->cl.cluster[c].nmember; k++)
+        memset(s->acc + 6 * sb->cl.cluster[c].member[k], 0, 6 * sizeof(double));
   return HD_OK;
 }

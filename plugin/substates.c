@@ -1,10 +1,8 @@
 /* Continuous states of the force modules in the multibody path: integrated
- * by CVODE across each body step, with the bodies' positions interpolated
- * between the two ends of the step (linearly; the orientation by normalised
- * quaternion interpolation). The velocity is held at the step's own value:
- * in ODE's leapfrog form (see sim_step.c) the velocity after a step is the
- * one that carried the positions across it, v(t + h/2), so it is the
- * midpoint value, second-order accurate over the step. */
+ * by CVODE across each body step, with the bodies' kinematics interpolated
+ * linearly between the two ends of the step (the orientation by normalised
+ * quaternion interpolation); both ends are second-order accurate (see
+ * sim_step.c), so is the interpolation. */
 #include <hydrode/hd_error.h>
 #include <stdlib.h>
 #include <string.h>
@@ -29,8 +27,8 @@ static void interpolate(const hd_sim *s, double a, hd_body_state *out) {
     hd_quat_to_mat(o->quat, o->R);
     for (int d = 0; d < 3; d++) {
       o->com[d] = (1 - a) * p->com[d] + a * q->com[d];
-      o->vel[d] = q->vel[d];
-      o->omega[d] = q->omega[d];
+      o->vel[d] = (1 - a) * p->vel[d] + a * q->vel[d];
+      o->omega[d] = (1 - a) * p->omega[d] + a * q->omega[d];
     }
     double rc[3];
     hd_mat3_vec(o->R, s->m->body[b].com, rc);

@@ -27,7 +27,8 @@ typedef struct hd_body_state {
   double omega[3];   /* rad/s, angular velocity */
 } hd_body_state;
 
-/* Map a point given in the undisplaced frame to its current world position. */
+/* Map a point given in the undisplaced frame to its current world position.
+ * Both helpers do nothing when an argument is NULL. */
 void hd_body_state_point(const hd_body_state *s, const double p0[3], double out[3]);
 /* Velocity (m/s) of a body-fixed point currently at world position p. */
 void hd_body_state_point_velocity(const hd_body_state *s, const double p[3], double out[3]);

@@ -30,6 +30,11 @@ typedef enum hd_formulation {
   HD_SINGLE_BODY = 1 /* bodies rigidly joined are lumped into one 6-DOF body (CVODE) */
 } hd_formulation;
 
+typedef enum hd_fixed_joints {
+  HD_FIXED_WELD = 0,      /* bodies welded by fixed joints become one ODE body (exact, ODE's advice) */
+  HD_FIXED_CONSTRAINT = 1 /* each fixed joint is an ODE fixed-joint constraint (first-order drift) */
+} hd_fixed_joints;
+
 typedef enum hd_joint_type {
   HD_JOINT_FIXED = 0,  /* welds body2 to body1 */
   HD_JOINT_HINGE = 1,  /* one rotation about axis through anchor */
@@ -97,6 +102,7 @@ typedef struct hd_model {
   double dt;                     /* s, fixed step, > 0 */
   double duration;               /* s, >= 0 */
   hd_formulation formulation;
+  hd_fixed_joints fixed_joints;  /* multibody only: how fixed joints are integrated */
   int platform;                  /* body whose channels carry OpenFAST's Ptfm prefix, or -1 */
   double probe_angle;            /* rad: re-probe the added-mass response when any body turned this much */
 

@@ -48,12 +48,13 @@ const char *hd_sim_last_error(const hd_sim *sim);
 int hd_sim_add_force(hd_sim *sim, const hd_force_ops *ops, void *user);
 
 /* Install a controller called every `interval` seconds of simulated time
- * (rounded to whole steps; <= 0 means every step). NULL removes it. */
+ * (rounded to whole steps; <= 0 means every step; NaN is HD_EINVAL). NULL
+ * removes it. */
 int hd_sim_set_controller(hd_sim *sim, hd_controller_fn fn, void *user, double interval);
 
 /* Command: an external wrench on body b, force (N) and moment about the
  * body frame origin (N m), inertial frame; held until changed. Published as
- * the "Ext" force channels. */
+ * the "Ext" force channels. A non-finite entry is HD_EINVAL and changes nothing. */
 int hd_sim_set_command_wrench(hd_sim *sim, int body, const double wrench[6]);
 
 /* ---- state access (valid after create, reset and every step) ---- */

@@ -18,9 +18,9 @@
 #define G 9.80665
 
 static hd_model *piston_model(const char *formulation, double dt, double duration,
-                              const char *disp) {
+                              const char *disp, const char *fixed) {
   return tu_model(
-      "simulation: {dt: %.17g, duration: %.17g, formulation: %s}\n"
+      "simulation: {dt: %.17g, duration: %.17g, formulation: %s, fixed_joints: %s}\n"
       "environment: {g: %.17g}\n"
       "bodies:\n"
       "  - name: piston\n"
@@ -37,7 +37,7 @@ static hd_model *piston_model(const char *formulation, double dt, double duratio
       "    inertia: [16667, 16667, 100]\n"
       "joints:\n"
       "  - {name: base, type: fixed, body1: piston, body2: tower}\n",
-      dt, duration, formulation, G, MP, disp, C33, A33, (MP + MT) * G, MT);
+      dt, duration, formulation, fixed, G, MP, disp, C33, A33, (MP + MT) * G, MT);
 }
 
 /* Run a scene and record channel `dof` (0..5) of the piston. */
@@ -56,21 +56,23 @@ static int record(hd_model *m, int dof, double *t, double *y, int cap) {
   return n;
 }
 
-static void test_heavy_piston_heave(void **state) {
+/* fixed: "weld" (one ODE body) or "constraint" (an ODE fixed joint). */
+static void heavy_piston_heave(const char *fixed) {
   double T = 2 * M_PI * sqrt((MP + MT + A33) / C33);
   double dt = T / 200, dur = 20 * T + 1;
   int cap = 5000;
   double *t = malloc(sizeof(double) * cap), *ym = malloc(sizeof(double) * cap);
   double *ts = malloc(sizeof(double) * cap), *ys = malloc(sizeof(double) * cap);
-  hd_model *mm = piston_model("multibody", dt, dur, "[0, 0, 0.2, 0, 0, 0]");
-  hd_model *ms = piston_model("single-body", dt, dur, "[0, 0, 0.2, 0, 0, 0]");
+  hd_model *mm = piston_model("multibody", dt, dur, "[0, 0, 0.2, 0, 0, 0]", fixed);
+  hd_model *ms = piston_model("single-body", dt, dur, "[0, 0, 0.2, 0, 0, 0]", "weld");
   int n = record(mm, 2, t, ym, cap);
   int ns = record(ms, 2, ts, ys, cap);
   assert_int_equal(n, ns);
 
   double peak = 0;
   for (int i = 0; i < n; i++) peak = fmax(peak, fabs(ym[i]));
-  printf("A33/M = %.0f: peak |heave| over 20 periods %.6f m (initial 0.2 m)\n", A33 / MP, peak);
+  printf("fixed joints %s, A33/M = %.0f: peak |heave| over 20 periods %.6f m (initial 0.2 m)\n", fixed,
+         A33 / MP, peak);
   assert_true(peak < 0.2 * 1.001);
 
   double up[64];
@@ -98,21 +100,21 @@ static void test_heavy_piston_heave(void **state) {
 /* Rotation with the tower's CM 10 m above the piston couples surge and
  * pitch through the joint; the rotational added mass is 1000 x the piston's
  * inertia. The two formulations must agree. */
-static void test_heavy_piston_pitch(void **state) {
+static void heavy_piston_pitch(const char *fixed) {
   double dt = 0.02, dur = 100;
   int cap = 6000;
   double *t = malloc(sizeof(double) * cap), *ym = malloc(sizeof(double) * cap);
   double *ys = malloc(sizeof(double) * cap);
-  hd_model *mm = piston_model("multibody", dt, dur, "[0, 0, 0, 0, 3, 0]");
-  hd_model *ms = piston_model("single-body", dt, dur, "[0, 0, 0, 0, 3, 0]");
+  hd_model *mm = piston_model("multibody", dt, dur, "[0, 0, 0, 0, 3, 0]", fixed);
+  hd_model *ms = piston_model("single-body", dt, dur, "[0, 0, 0, 0, 3, 0]", "weld");
   int n = record(mm, 4, t, ym, cap);
   int ns = record(ms, 4, t, ys, cap);
   assert_int_equal(n, ns);
   double peak = 0;
   for (int i = 0; i < n; i++) peak = fmax(peak, fabs(ym[i]));
   double rms = tu_rel_rms(ym, ys, n);
-  printf("pitch: peak %.4f deg (initial 3), multibody vs single-body relative RMS %.2e\n",
-         peak * 180 / M_PI, rms);
+  printf("fixed joints %s, pitch: peak %.4f deg (initial 3), multibody vs single-body relative RMS %.2e\n",
+         fixed, peak * 180 / M_PI, rms);
   assert_true(peak * 180 / M_PI < 3.0 * 1.01);
   assert_true(rms < 5e-3);
   free(t);
@@ -122,10 +124,17 @@ static void test_heavy_piston_pitch(void **state) {
   hd_model_free(ms);
 }
 
+static void test_heavy_piston_heave_welded(void **state) { heavy_piston_heave("weld"); }
+static void test_heavy_piston_heave_joint(void **state) { heavy_piston_heave("constraint"); }
+static void test_heavy_piston_pitch_welded(void **state) { heavy_piston_pitch("weld"); }
+static void test_heavy_piston_pitch_joint(void **state) { heavy_piston_pitch("constraint"); }
+
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_heavy_piston_heave),
-      cmocka_unit_test(test_heavy_piston_pitch),
+      cmocka_unit_test(test_heavy_piston_heave_welded),
+      cmocka_unit_test(test_heavy_piston_heave_joint),
+      cmocka_unit_test(test_heavy_piston_pitch_welded),
+      cmocka_unit_test(test_heavy_piston_pitch_joint),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

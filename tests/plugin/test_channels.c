@@ -14,7 +14,7 @@ static const char *SCENE =
     "  - name: box\n"
     "    mass: 5.125e5\n"
     "    inertia: [8.5e6, 8.5e6, 8.5e6]\n"
-    "    initial_displacement: [0, 0, 0.5, 0, 1.0, 0]\n"
+    "    initial_displacement: [0, 0, 0.5, 0, %g, 0]\n"
     "    hydro:\n"
     "      stiffness: [0, 0, 1.0e6, 7.0e6, 7.0e6, 0]\n"
     "      added_mass: [2.0e5, 2.0e5, 3.3e5, 1.0e6, 1.0e6, 1.0e6]\n"
@@ -27,7 +27,8 @@ static const char *SCENE =
     "joints:\n"
     "  - {type: fixed, body1: box, body2: mast}\n";
 
-static hd_model *model(void) { return tu_model(SCENE, (5.125e5 + 1.0e4) * 9.80665); }
+static hd_model *model_pitched(double pitch_deg) { return tu_model(SCENE, pitch_deg, (5.125e5 + 1.0e4) * 9.80665); }
+static hd_model *model(void) { return model_pitched(1.0); }
 
 static double value(const hd_sim *s, const char *name) {
   int i = hd_sim_channel_index(s, name);
@@ -121,9 +122,11 @@ static void test_controller(void **state) {
   hd_model_free(m);
 }
 
-/* The implicit added-mass wrench equals -A times the step's acceleration. */
+/* The implicit added-mass wrench equals -A times the step's acceleration
+ * (pure heave, so that the reference point's acceleration is the step's
+ * velocity change over dt exactly). */
 static void test_added_mass_channel(void **state) {
-  hd_model *m = model();
+  hd_model *m = model_pitched(0.0);
   hd_sim *s = tu_sim(m);
   for (int k = 0; k < 60; k++) {
     assert_int_equal(hd_sim_step(s), 0);

@@ -13,9 +13,9 @@
 
 #include "test_util.h"
 
-static hd_model *barge_model(const char *formulation, double dt) {
+static hd_model *barge_model(const char *formulation, double dt, const char *fixed) {
   return tu_model(
-      "simulation: {dt: %.17g, duration: 200, formulation: %s}\n"
+      "simulation: {dt: %.17g, duration: 200, formulation: %s, fixed_joints: %s}\n"
       "environment: {rho: 1025, g: 9.80665}\n"
       "bodies:\n"
       "  - name: barge\n"
@@ -45,7 +45,7 @@ static hd_model *barge_model(const char *formulation, double dt) {
       "    inertia: [6.0e8, 6.0e8, 4.0e7]\n"
       "joints:\n"
       "  - {name: tower_base, type: fixed, body1: barge, body2: tower}\n",
-      dt, formulation, (5.452e6 + 6.9746e5) * 9.80665);
+      dt, formulation, fixed, (5.452e6 + 6.9746e5) * 9.80665);
 }
 
 static int record(const hd_model *m, double *surge, double *pitch, int cap) {
@@ -63,17 +63,17 @@ static int record(const hd_model *m, double *surge, double *pitch, int cap) {
   return n;
 }
 
-static void compare(double dt, double *rms_surge, double *rms_pitch) {
+static void compare(double dt, const char *fixed, double *rms_surge, double *rms_pitch) {
   int cap = (int)(200 / dt) + 2;
   double *sm = malloc(sizeof(double) * cap), *pm = malloc(sizeof(double) * cap);
   double *ss = malloc(sizeof(double) * cap), *ps = malloc(sizeof(double) * cap);
-  hd_model *mm = barge_model("multibody", dt), *ms = barge_model("single-body", dt);
+  hd_model *mm = barge_model("multibody", dt, fixed), *ms = barge_model("single-body", dt, "weld");
   int n = record(mm, sm, pm, cap), ns = record(ms, ss, ps, cap);
   assert_int_equal(n, ns);
   *rms_surge = tu_rel_rms(sm, ss, n);
   *rms_pitch = tu_rel_rms(pm, ps, n);
-  printf("dt %.4f s: multibody vs single-body relative RMS: surge %.2e, pitch %.2e\n", dt,
-         *rms_surge, *rms_pitch);
+  printf("fixed joints %s, dt %.5f s: multibody vs single-body relative RMS: surge %.2e, pitch %.2e\n",
+         fixed, dt, *rms_surge, *rms_pitch);
   free(sm);
   free(pm);
   free(ss);
@@ -82,20 +82,25 @@ static void compare(double dt, double *rms_surge, double *rms_pitch) {
   hd_model_free(ms);
 }
 
-static void test_barge_tower_surge_pitch(void **state) {
+static void barge_tower(const char *fixed) {
   double rs, rp;
-  compare(0.0125, &rs, &rp);
+  compare(0.0125, fixed, &rs, &rp);
   assert_true(rs < 5e-3);
   assert_true(rp < 5e-3);
   /* Halving dt must bring the multibody path closer: it converges. */
   double rs2, rp2;
-  compare(0.00625, &rs2, &rp2);
+  compare(0.00625, fixed, &rs2, &rp2);
   assert_true(rs2 < rs && rp2 < rp);
 }
 
+/* The tower welded into the barge's ODE body, and held by an ODE fixed joint. */
+static void test_barge_tower_welded(void **state) { barge_tower("weld"); }
+static void test_barge_tower_joint(void **state) { barge_tower("constraint"); }
+
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_barge_tower_surge_pitch),
+      cmocka_unit_test(test_barge_tower_welded),
+      cmocka_unit_test(test_barge_tower_joint),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
