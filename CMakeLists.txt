@@ -56,3 +56,8 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# ---- benchmarks (built, never run as tests) -------------------------------
+add_executable(bench_core bench/bench_core.c)
+set_target_properties(bench_core PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+target_link_libraries(bench_core PRIVATE hydrode_static)

@@ -61,5 +61,6 @@ static int compute(const void *self, const hd_model *m, double t, const hd_body_
 
 const hd_force_ops hd_linear_hydro_ops = {
     .name = "Hydro",
+    .description = "linear hydrodynamic (restoring, damping, constant)",
     .compute = compute,
 };

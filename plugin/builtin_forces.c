@@ -13,6 +13,7 @@ static int gravity_compute(const void *self, const hd_model *m, double t,
 
 const hd_force_ops hd_gravity_ops = {
     .name = "Grav",
+    .description = "gravity",
     .compute = gravity_compute,
 };
 
@@ -36,6 +37,7 @@ static int command_compute(const void *self, const hd_model *m, double t,
 
 const hd_force_ops hd_command_ops = {
     .name = "Ext",
+    .description = "commanded external",
     .create = command_create,
     .compute = command_compute,
 };

@@ -68,9 +68,8 @@ static int add_wrench(hd_channels *c, const char *prefix, const char *bname, con
   for (int k = 0; k < 6; k++) {
     char name[HD_NAME_MAX * 2], desc[256];
     snprintf(name, sizeof name, "%s%s%s", prefix, tag, comp[k]);
-    snprintf(desc, sizeof desc, "%s %s on body '%s' along inertial %s%s", what,
-             k < 3 ? "force" : "moment about the body frame origin", bname, axis[k],
-             k < 3 ? "" : "");
+    snprintf(desc, sizeof desc, "%s %s on body '%s', inertial %s", what,
+             k < 3 ? "force" : "moment about the body frame origin", bname, axis[k]);
     if (add(c, name, k < 3 ? "N" : "N m", desc, kind, body, module, k)) return -1;
   }
   return 0;
@@ -103,7 +102,9 @@ static int body_channels(hd_channels *c, const hd_sim *s, int b) {
   for (int h = 0; h < m->nhydro; h++) has_added |= m->hydro_body[h] == b && m->hydro[h].has_added_mass;
   for (int i = 0; i < s->nmod; i++) {
     if (!s->mod[i].acts_on_all && !has_hydro) continue;
-    if (add_wrench(c, prefix, bn, s->mod[i].ops->name, s->mod[i].ops->name, CH_FORCE, b, i)) return -1;
+    const hd_force_ops *op = s->mod[i].ops;
+    if (add_wrench(c, prefix, bn, op->name, op->description ? op->description : op->name, CH_FORCE, b, i))
+      return -1;
   }
   if (has_added && add_wrench(c, prefix, bn, "AddMass", "implicit added-mass", CH_ADDED, b, -1))
     return -1;

@@ -34,7 +34,8 @@ void hd_body_state_point(const hd_body_state *s, const double p0[3], double out[
 void hd_body_state_point_velocity(const hd_body_state *s, const double p[3], double out[3]);
 
 typedef struct hd_force_ops {
-  const char *name;  /* short channel tag, e.g. "Hst", "Grav"; unique in a sim */
+  const char *name;  /* short channel tag, e.g. "Hydro", "Grav"; unique in a sim */
+  const char *description; /* what the wrench is, for channel descriptions (may be NULL) */
 
   /* Make one instance for one sim. Returns 0 or HD_E..., writing a message
    * into err. `*self` receives the instance (may stay NULL). */
