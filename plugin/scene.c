@@ -171,6 +171,16 @@ static int as_choice(const sc *c, const hd_ynode *n, const char *path, const cha
   return sc_fail(c, n, path, "unknown %s '%.40s' (expected %s)", what, n->text, expected);
 }
 
+/* Optional choice under `key`: *out keeps its default when the key is absent. */
+static int get_choice(const sc *c, const hd_ynode *map, const char *path, const char *key,
+                      const char *const *choices, const char *expected, int *out) {
+  const hd_ynode *n = hd_ynode_get(map, key);
+  char kp[SC_PATH];
+  if (!n) return 0;
+  sub(kp, path, key);
+  return as_choice(c, n, kp, key, choices, expected, out);
+}
+
 /* Optional number under `key`, checked against lo (> lo when strict, else >= lo). */
 static int get_number(const sc *c, const hd_ynode *map, const char *path, const char *key,
                       double lo, int strict, double *out) {
@@ -353,21 +363,14 @@ static int compile_simulation(const sc *c, const hd_ynode *root, hd_model *m) {
       (rc = get_number(c, s, p, "added_mass_probe_angle", 0.0, 1, &probe)))
     return rc;
   m->probe_angle = probe * SC_DEG;
-  /* Listed in hd_formulation order. */
+  /* Listed in hd_formulation and hd_fixed_joints order. */
   static const char *const forms[] = {"multibody", "single-body", NULL};
-  const hd_ynode *f = hd_ynode_get(s, "formulation");
-  int form = HD_MULTIBODY;
-  if (f && (rc = as_choice(c, f, "simulation.formulation", "formulation", forms,
-                           "multibody or single-body", &form)))
+  static const char *const fixed[] = {"weld", "constraint", NULL};
+  int form = HD_MULTIBODY, fmode = HD_FIXED_WELD;
+  if ((rc = get_choice(c, s, p, "formulation", forms, "multibody or single-body", &form)) ||
+      (rc = get_choice(c, s, p, "fixed_joints", fixed, "weld or constraint", &fmode)))
     return rc;
   m->formulation = (hd_formulation)form;
-  /* Listed in hd_fixed_joints order. */
-  static const char *const fixed[] = {"weld", "constraint", NULL};
-  const hd_ynode *fj = hd_ynode_get(s, "fixed_joints");
-  int fmode = HD_FIXED_WELD;
-  if (fj && (rc = as_choice(c, fj, "simulation.fixed_joints", "fixed_joints", fixed,
-                            "weld or constraint", &fmode)))
-    return rc;
   m->fixed_joints = (hd_fixed_joints)fmode;
   return 0;
 }
