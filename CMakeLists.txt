@@ -29,6 +29,13 @@ set(HD_SOURCES
   bodies/spatial.c
   bodies/composite.c
   hydro/linear_hydro.c
+  hydro/hydro_db.c
+  hydro/wamit.c
+  hydro/waves.c
+  hydro/radiation_irf.c
+  hydro/radiation_fit.c
+  hydro/radiation.c
+  hydro/excitation.c
   plugin/builtin_forces.c
 )
 
@@ -46,7 +53,8 @@ endforeach()
 set_target_properties(hydrode PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # ---- the command-line tool -----------------------------------------------
-add_executable(hydrode_cli app/main.c app/cmd_run.c app/progress.c)
+add_executable(hydrode_cli app/main.c app/cmd_run.c app/progress.c app/decay.c app/cmd_decay.c
+  app/cmd_hydro_info.c)
 set_target_properties(hydrode_cli PROPERTIES OUTPUT_NAME hydrode)
 target_include_directories(hydrode_cli PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(hydrode_cli PRIVATE hydrode_static)

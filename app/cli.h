@@ -28,4 +28,9 @@ void app_report(const char *scene, const char *msg);
 /* `hydrode run`: returns an APP_EXIT_* code. */
 int app_run(const app_args *a);
 
+/* Subcommands that parse their own arguments (argv[0] is the subcommand's
+ * name); each returns an APP_EXIT_* code. */
+int app_cmd_decay(int argc, char **argv);      /* app/cmd_decay.c */
+int app_cmd_hydro_info(int argc, char **argv); /* app/cmd_hydro_info.c */
+
 #endif

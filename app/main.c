@@ -18,6 +18,10 @@ static void usage(FILE *f) {
           "  run SCENE       simulate the scene and write its output files\n"
           "  check SCENE     load the scene and build the simulation, then stop\n"
           "  channels SCENE  list every output channel: index, name, unit, description\n"
+          "  decay FILE.out --channel NAME [--json] [--k K --m M]\n"
+          "                  natural period, log decrement and damping ratio of a free decay\n"
+          "  hydro-info ROOT [--rho R] [--g G] [--ulen L] [--radiation]\n"
+          "                  sanity report of a WAMIT database (ROOT.1, .3, .hst)\n"
           "\n"
           "options:\n"
           "  --set KEY=VALUE  override a scene value (repeatable), e.g. --set simulation.dt=0.01\n"
@@ -175,6 +179,8 @@ int main(int argc, char **argv) {
     printf("hydrode %s\n", HD_VERSION_STRING);
     return APP_EXIT_OK;
   }
+  if (strcmp(argv[1], "decay") == 0) return app_cmd_decay(argc - 1, argv + 1);
+  if (strcmp(argv[1], "hydro-info") == 0) return app_cmd_hydro_info(argc - 1, argv + 1);
   int is_run = strcmp(argv[1], "run") == 0;
   int (*cmd)(const app_args *) = is_run ? app_run
                                  : strcmp(argv[1], "check") == 0    ? cmd_check

@@ -4,6 +4,8 @@
 #ifndef HYDRODE_BODIES_SPATIAL_H
 #define HYDRODE_BODIES_SPATIAL_H
 
+#define HD_PI 3.14159265358979323846
+
 void hd_cross(const double a[3], const double b[3], double out[3]);
 double hd_dot3(const double a[3], const double b[3]);
 /* out = M v (3x3 row-major) and out = M^T v. */

@@ -7,7 +7,7 @@
  *   <P>TVxi.. (m/s), <P>RVxi.. (deg/s), <P>TAxi.. (m/s^2), <P>RAxi.. (deg/s^2);
  * per force module and body: <P><Module>Fxi Fyi Fzi (N) and Mxi Myi Mzi (N m),
  * moments about the body frame origin, inertial axes; the implicit added
- * mass is the module "AddMass". */
+ * mass is the module "AddMass"; and Wave<k>Elev (m) at each wave probe. */
 #include <ctype.h>
 #include <math.h>
 #include <stdio.h>
@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "bodies/spatial.h"
+#include "hydro/waves.h"
 #include "plugin/sim_internal.h"
 
 #define HD_RAD2DEG (180.0 / 3.14159265358979323846)
@@ -24,7 +25,8 @@ typedef enum {
   CH_VEL,      /* comp 0..5: velocity of the origin, angular velocity */
   CH_ACC,      /* comp 0..5 */
   CH_FORCE,    /* module wrench, comp 0..5, about the origin */
-  CH_ADDED     /* implicit added-mass wrench, comp 0..5 */
+  CH_ADDED,    /* implicit added-mass wrench, comp 0..5 */
+  CH_WAVE      /* incident wave elevation at probe `comp` */
 } ch_kind;
 
 typedef struct channel {
@@ -114,6 +116,15 @@ static int body_channels(hd_channels *c, const hd_sim *s, int b) {
 hd_channels *hd_channels_create(const hd_sim *s) {
   hd_channels *c = calloc(1, sizeof *c);
   if (!c) return NULL;
+  for (int p = 0; p < s->m->nprobe; p++) {
+    char name[32], desc[128];
+    snprintf(name, sizeof name, "Wave%dElev", p + 1);
+    snprintf(desc, sizeof desc, "incident wave elevation at (%g, %g) m", s->m->probe[p][0], s->m->probe[p][1]);
+    if (add(c, name, "m", desc, CH_WAVE, 0, -1, p)) {
+      hd_channels_destroy(c);
+      return NULL;
+    }
+  }
   for (int b = 0; b < s->m->nbody; b++)
     if (body_channels(c, s, b)) {
       hd_channels_destroy(c);
@@ -148,6 +159,9 @@ void hd_channels_update(hd_channels *c, const hd_sim *s) {
     const hd_body_state *b = &s->bs[h->body];
     double v = NAN;
     switch (h->kind) {
+      case CH_WAVE:
+        v = s->m->waves ? hd_waves_elevation(s->m->waves, s->m->probe[h->comp][0], s->m->probe[h->comp][1], s->t) : 0.0;
+        break;
       case CH_DISP:
         if (h->comp < 3) {
           v = b->origin[h->comp];

@@ -12,6 +12,9 @@
 #include "hydrode/hd_error.h"
 #include "plugin/scene.h"
 #include "plugin/scene_yaml.h"
+#include "hydro/hydro_db.h"
+#include "hydro/radiation.h"
+#include "hydro/waves.h"
 
 /* Scene files are a few kilobytes; the cap turns a wrong path (a mesh, a
  * database) into a clear message instead of a huge allocation. */
@@ -126,6 +129,11 @@ void hd_model_free(hd_model *m) {
   free(m->output.pattern_line);
   free(m->body);
   free(m->joint);
+  for (int h = 0; m->hydro && h < m->nhydro; h++) {
+    hd_radiation_free(m->hydro[h].rad);
+    hd_hydro_db_free(m->hydro[h].db);
+  }
+  hd_waves_free(m->waves);
   free(m->hydro);
   free(m->hydro_body);
   free(m);

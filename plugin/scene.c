@@ -2,6 +2,10 @@
  * message names FILE:LINE:COL and the key path. */
 #include "plugin/scene.h"
 
+#include "hydro/hydro_db.h"
+#include "hydro/radiation.h"
+#include "hydro/waves.h"
+
 #include <ctype.h>
 #include <lapacke.h>
 #include <math.h>
@@ -389,9 +393,150 @@ static int compile_environment(const sc *c, const hd_ynode *root, hd_model *m) {
   return 0;
 }
 
-static int compile_hydro(const sc *c, const hd_ynode *h, const char *path, hd_linear_hydro *out) {
+/* `name` relative to the scene file's folder (unless absolute). */
+static void scene_relative(const sc *c, const char *name, char *out, size_t cap) {
+  const char *slash = strrchr(c->file, '/');
+  if (name[0] == '/' || !slash)
+    snprintf(out, cap, "%s", name);
+  else
+    snprintf(out, cap, "%.*s/%s", (int)(slash - c->file), c->file, name);
+}
+
+/* The BEM database keys of a hydro block: load it, add its A_inf and C into
+ * the linear terms, build the radiation model. */
+static int compile_database(const sc *c, const hd_ynode *h, const char *path, const hd_model *m,
+                            hd_linear_hydro *out) {
+  const hd_ynode *dbn = hd_ynode_get(h, "database");
+  static const char *const others[] = {"database_body", "ulen", "radiation", "radiation_tmax",
+                                       "excitation", "hydrostatics", NULL};
+  char kp[SC_PATH], name[HD_PATH_MAX], file[HD_PATH_MAX + 256], msg[512];
+  int rc;
+  if (!dbn) {
+    for (int i = 0; others[i]; i++)
+      if (hd_ynode_get(h, others[i])) {
+        sub(kp, path, others[i]);
+        return sc_fail(c, hd_ynode_get(h, others[i]), kp, "needs a 'database'");
+      }
+    return 0;
+  }
+  sub(kp, path, "database");
+  if ((rc = as_string(c, dbn, kp, name, sizeof name))) return rc;
+  double ulen = 1, body = 0, tmax = 60;
+  static const char *const rads[] = {"none", "state-space", "convolution", NULL};
+  static const char *const onoff[] = {"none", "database", NULL};
+  int rad = HD_RADIATION_STATE_SPACE, exc = 1, hst = 1;
+  if ((rc = get_number(c, h, path, "ulen", 0.0, 1, &ulen)) ||
+      (rc = get_number(c, h, path, "database_body", 0.0, 0, &body)) ||
+      (rc = get_number(c, h, path, "radiation_tmax", 0.0, 1, &tmax)) ||
+      (rc = get_choice(c, h, path, "radiation", rads, "state-space, convolution or none", &rad)) ||
+      (rc = get_choice(c, h, path, "excitation", onoff, "database or none", &exc)) ||
+      (rc = get_choice(c, h, path, "hydrostatics", onoff, "database or none", &hst)))
+    return rc;
+  scene_relative(c, name, file, sizeof file);
+  out->db = hd_wamit_read(file, m->rho, m->g, ulen, msg, sizeof msg);
+  if (!out->db) return sc_fail(c, dbn, kp, "%s", msg);
+  const hd_hydro_db *db = out->db;
+  if (body != floor(body) || body >= db->nbody) {
+    sub(kp, path, "database_body");
+    return sc_fail(c, hd_ynode_get(h, "database_body"), kp, "the database has %d bod%s", db->nbody,
+                   db->nbody == 1 ? "y" : "ies");
+  }
+  out->db_body = (int)body;
+  int o = 6 * out->db_body, n = db->ndof;
+  if (!db->has_Ainf)
+    return sc_fail(c, dbn, kp, "%s has no infinite-frequency added mass (period 0 rows)", file);
+  for (int i = 0; i < 6; i++)
+    for (int j = 0; j < 6; j++) {
+      /* BEM output is symmetric only to its accuracy (the ITI barge's A15
+       * and A51 differ in the 3rd digit): use the symmetric part. */
+      out->A[6 * i + j] += 0.5 * (db->Ainf[(size_t)(o + i) * n + o + j] + db->Ainf[(size_t)(o + j) * n + o + i]);
+      if (hst && db->has_C) out->C[6 * i + j] += db->C[(size_t)(o + i) * n + o + j];
+    }
+  out->radiation = (hd_radiation_mode)rad;
+  out->radiation_tmax = tmax;
+  out->excitation = exc && db->nwx > 0;
+  if (rad != HD_RADIATION_NONE) {
+    out->rad = hd_radiation_build(db, out->db_body, out->radiation, tmax, m->dt, NULL, msg, sizeof msg);
+    if (!out->rad) return sc_fail(c, dbn, kp, "%s: %s", file, msg);
+  }
+  return 0;
+}
+
+static int compile_waves(const sc *c, const hd_ynode *root, hd_model *m) {
+  static const char *const keys[] = {"type", "height", "period", "phase", "heading", "hs", "tp",
+                                     "gamma", "omega_min", "omega_max", "components", "bins",
+                                     "seed", "ramp", "probes", NULL};
+  static const char *const kinds[] = {"none", "regular", "jonswap", "pierson-moskowitz", NULL};
+  static const char *const bins[] = {"equal-frequency", "equal-energy", NULL};
+  const hd_ynode *w = hd_ynode_get(root, "waves");
+  const char *p = "waves";
+  char kp[SC_PATH], msg[512];
+  int rc;
+  m->nprobe = 1; /* Wave1Elev at the origin */
+  if (!w) return 0;
+  if ((rc = check_map(c, w, p)) || (rc = check_keys(c, w, p, keys)) || (rc = require(c, w, p, "type")))
+    return rc;
+  hd_waves_def d = hd_waves_default();
+  int kind = 0, bin = 0;
+  double heading = 0, phase = 0, ncomp = d.ncomp, seed = (double)d.seed;
+  if ((rc = get_choice(c, w, p, "type", kinds, "none, regular, jonswap or pierson-moskowitz", &kind)) ||
+      (rc = get_choice(c, w, p, "bins", bins, "equal-frequency or equal-energy", &bin)) ||
+      (rc = get_number(c, w, p, "height", 0.0, 0, &d.height)) ||
+      (rc = get_number(c, w, p, "period", 0.0, 1, &d.period)) ||
+      (rc = get_number(c, w, p, "phase", -1e9, 0, &phase)) ||
+      (rc = get_number(c, w, p, "heading", -1e9, 0, &heading)) ||
+      (rc = get_number(c, w, p, "hs", 0.0, 0, &d.hs)) || (rc = get_number(c, w, p, "tp", 0.0, 1, &d.tp)) ||
+      (rc = get_number(c, w, p, "gamma", 0.0, 1, &d.gamma)) ||
+      (rc = get_number(c, w, p, "omega_min", 0.0, 1, &d.w_min)) ||
+      (rc = get_number(c, w, p, "omega_max", 0.0, 1, &d.w_max)) ||
+      (rc = get_number(c, w, p, "components", 1.0, 0, &ncomp)) ||
+      (rc = get_number(c, w, p, "seed", 0.0, 0, &seed)) ||
+      (rc = get_number(c, w, p, "ramp", 0.0, 0, &d.ramp)))
+    return rc;
+  static const int kind_of[] = {HD_WAVES_NONE, HD_WAVES_REGULAR, HD_WAVES_JONSWAP, HD_WAVES_PM};
+  d.kind = (hd_wave_kind)kind_of[kind];
+  d.bins = (hd_wave_bins)bin;
+  d.heading = heading * SC_DEG;
+  d.phase = phase * SC_DEG;
+  d.ncomp = (int)ncomp;
+  d.seed = (uint64_t)seed;
+  d.depth = m->water_depth;
+  d.g = m->g;
+  if (ncomp != floor(ncomp) || seed != floor(seed)) {
+    sub(kp, p, ncomp != floor(ncomp) ? "components" : "seed");
+    return sc_fail(c, hd_ynode_get(w, ncomp != floor(ncomp) ? "components" : "seed"), kp,
+                   "must be a whole number");
+  }
+  const char *need = d.kind == HD_WAVES_REGULAR ? "period" : d.kind >= HD_WAVES_JONSWAP ? "tp" : NULL;
+  if (need && (rc = require(c, w, p, need))) return rc;
+  if (d.kind >= HD_WAVES_JONSWAP && (rc = require(c, w, p, "hs"))) return rc;
+  if (d.kind == HD_WAVES_REGULAR && (rc = require(c, w, p, "height"))) return rc;
+  const hd_ynode *pr = hd_ynode_get(w, "probes");
+  if (pr) {
+    sub(kp, p, "probes");
+    if (pr->kind != HD_YNODE_SEQ || pr->n < 1 || pr->n > HD_MAX_PROBES)
+      return sc_fail(c, pr, kp, "expected a list of 1 to %d points [x, y]", HD_MAX_PROBES);
+    for (int i = 0; i < pr->n; i++) {
+      char ip[SC_PATH];
+      subi(ip, kp, i);
+      int count, rows, cols;
+      if ((rc = as_numbers(c, pr->item[i], ip, m->probe[i], 2, &count, &rows, &cols))) return rc;
+      if (rows || count != 2) return sc_fail(c, pr->item[i], ip, "expected a point [x, y]");
+    }
+    m->nprobe = pr->n;
+  }
+  if (d.kind == HD_WAVES_NONE) return 0;
+  m->waves = hd_waves_create(&d, msg, sizeof msg);
+  if (!m->waves) return sc_fail(c, w, p, "%s", msg);
+  return 0;
+}
+
+static int compile_hydro(const sc *c, const hd_ynode *h, const char *path, const hd_model *m,
+                         hd_linear_hydro *out) {
   static const char *const keys[] = {"reference_point", "stiffness", "added_mass",
                                      "linear_damping", "quadratic_damping", "constant_force",
+                                     "displaced_volume", "database", "database_body", "ulen",
+                                     "radiation", "radiation_tmax", "excitation", "hydrostatics",
                                      NULL};
   const hd_ynode *am, *unused;
   char kp[SC_PATH];
@@ -404,16 +549,21 @@ static int compile_hydro(const sc *c, const hd_ynode *h, const char *path, hd_li
       (rc = get_matrix6(c, h, path, "quadratic_damping", out->B_quad, &unused)) ||
       (rc = get_vec(c, h, path, "constant_force", 6, out->F0)))
     return rc;
-  if (!am) return 0;
-  sub(kp, path, "added_mass");
-  if (symmetrise(out->A, 6)) return sc_fail(c, am, kp, "not symmetric");
-  double a[36], w[6];
-  memcpy(a, out->A, sizeof a);
-  if (LAPACKE_dsyev(LAPACK_ROW_MAJOR, 'N', 'U', 6, a, 6, w) != 0)
-    return sc_fail(c, am, kp, "eigenvalue computation failed");
-  double big = fmax(fabs(w[0]), fabs(w[5]));
-  if (w[0] < -SC_SYM_TOL * big)
-    return sc_fail(c, am, kp, "not positive semi-definite (smallest eigenvalue %g)", w[0]);
+  double volume = 0;
+  if ((rc = get_number(c, h, path, "displaced_volume", 0.0, 0, &volume))) return rc;
+  out->F0[2] += m->rho * m->g * volume; /* buoyancy at rest */
+  if (am) {
+    sub(kp, path, "added_mass");
+    if (symmetrise(out->A, 6)) return sc_fail(c, am, kp, "not symmetric");
+    double a[36], w[6];
+    memcpy(a, out->A, sizeof a);
+    if (LAPACKE_dsyev(LAPACK_ROW_MAJOR, 'N', 'U', 6, a, 6, w) != 0)
+      return sc_fail(c, am, kp, "eigenvalue computation failed");
+    double big = fmax(fabs(w[0]), fabs(w[5]));
+    if (w[0] < -SC_SYM_TOL * big)
+      return sc_fail(c, am, kp, "not positive semi-definite (smallest eigenvalue %g)", w[0]);
+  }
+  if ((rc = compile_database(c, h, path, m, out))) return rc;
   for (int i = 0; i < 36; i++) out->has_added_mass |= out->A[i] != 0.0;
   return 0;
 }
@@ -452,11 +602,12 @@ static int compile_body(const sc *c, const hd_ynode *b, int i, hd_model *m) {
   const hd_ynode *h = hd_ynode_get(b, "hydro");
   if (!h) return 0;
   sub(kp, p, "hydro");
-  int k = m->nhydro;
-  if ((rc = compile_hydro(c, h, kp, &m->hydro[k]))) return rc;
+  /* Counted before compiling, so that what a failing block already loaded
+   * (a database) is freed with the model. */
+  int k = m->nhydro++;
   m->hydro_body[k] = i;
   d->hydro = k;
-  m->nhydro++;
+  if ((rc = compile_hydro(c, h, kp, m, &m->hydro[k]))) return rc;
   return 0;
 }
 
@@ -741,7 +892,7 @@ static int compile_platform(const sc *c, const hd_ynode *root, hd_model *m) {
 
 int hd_scene_compile(const hd_ynode *root, const char *file, const char *default_name,
                      hd_model *m, char *err, size_t errlen) {
-  static const char *const keys[] = {"name", "title", "simulation", "environment",
+  static const char *const keys[] = {"name", "title", "simulation", "environment", "waves",
                                      "bodies", "joints", "outputs", NULL};
   sc c = {file ? file : "<scene>", err, errlen, NULL};
   int rc;
@@ -754,7 +905,7 @@ int hd_scene_compile(const hd_ynode *root, const char *file, const char *default
       (rc = require(&c, root, "", "simulation")) || (rc = require(&c, root, "", "bodies")) ||
       (rc = compile_header(&c, root, default_name, m)) ||
       (rc = compile_simulation(&c, root, m)) || (rc = compile_environment(&c, root, m)) ||
-      (rc = compile_bodies(&c, root, m)))
+      (rc = compile_waves(&c, root, m)) || (rc = compile_bodies(&c, root, m)))
     return rc;
   c.bodies = hd_ynode_get(root, "bodies");
   if ((rc = compile_platform(&c, root, m)) || (rc = compile_joints(&c, root, m)) ||

@@ -8,7 +8,9 @@
 #include <string.h>
 
 #include "bodies/spatial.h"
+#include "hydro/excitation.h"
 #include "hydro/linear_hydro.h"
+#include "hydro/radiation.h"
 #include "plugin/builtin_forces.h"
 #include "plugin/sim_internal.h"
 
@@ -147,6 +149,17 @@ hd_sim *hd_sim_create(const hd_model *m, char *err, size_t errlen) {
   s->ctrl_every = 1;
   int rc = module_add(s, &hd_gravity_ops, NULL, 1);
   if (!rc && m->nhydro > 0) rc = module_add(s, &hd_linear_hydro_ops, NULL, 0);
+  int ss = 0, conv = 0, exc = 0;
+  for (int h = 0; h < m->nhydro; h++) {
+    ss |= m->hydro[h].rad && m->hydro[h].radiation == HD_RADIATION_STATE_SPACE;
+    conv |= m->hydro[h].rad && m->hydro[h].radiation == HD_RADIATION_CONVOLUTION;
+    exc |= m->hydro[h].excitation && m->waves;
+  }
+  if (!rc && ss && conv)
+    rc = hd_sim_fail(s, HD_EINVAL, "radiation: state-space and convolution bodies in one scene are not supported");
+  if (!rc && ss) rc = module_add(s, &hd_radiation_ss_ops, NULL, 0);
+  if (!rc && conv) rc = module_add(s, &hd_radiation_conv_ops, NULL, 0);
+  if (!rc && exc) rc = module_add(s, &hd_excitation_ops, NULL, 0);
   if (!rc) rc = module_add(s, &hd_command_ops, s->cmd, 1);
   if (rc) {
     set_err(err, errlen, s->errmsg);
@@ -206,6 +219,7 @@ int hd_sim_reset(hd_sim *s) {
   for (int i = 0; i < s->nmod; i++) {
     hd_module *md = &s->mod[i];
     memset(md->wrench, 0, nb * 6 * sizeof(double));
+    if (md->ops->reset) md->ops->reset(md->self);
     if (md->nx == 0) continue;
     if (md->ops->init_state)
       md->ops->init_state(md->self, s->m, s->x + md->xoff);

@@ -180,6 +180,9 @@ int hd_sim_step(hd_sim *s) {
   s->started = 1;
   size_t nb = (size_t)s->m->nbody;
   memcpy(s->bs_prev, s->bs, nb * sizeof(hd_body_state));
+  for (int i = 0; i < s->nmod; i++)
+    if (s->mod[i].ops->advance)
+      s->mod[i].ops->advance(s->mod[i].self, s->m, s->t, s->bs, s->mod[i].nx ? s->x + s->mod[i].xoff : NULL);
   int rc = s->sb ? hd_single_body_step(s) : hd_sim_step_multibody(s);
   if (rc) {
     s->failed = 1;

@@ -58,4 +58,24 @@ static __attribute__((unused)) double tu_rel_rms(const double *a, const double *
   return sqrt(num / den);
 }
 
+/* Path of the ITI barge WAMIT root in the shared reference data, or NULL
+ * when the folder is absent (the test then skips; with CI set it fails). */
+static __attribute__((unused)) const char *tu_iti_wamit(void) {
+  static char path[1024];
+  snprintf(path, sizeof path, "%s/../shared/reference/openfast-5mw-itibarge/hydro/HydroData/barge", HD_SOURCE_DIR);
+  char probe[1100];
+  snprintf(probe, sizeof probe, "%s.1", path);
+  FILE *f = fopen(probe, "r");
+  if (f) {
+    fclose(f);
+    return path;
+  }
+  if (getenv("CI")) {
+    fprintf(stderr, "reference data missing: %s (required when CI is set)\n", probe);
+    abort();
+  }
+  fprintf(stderr, "SKIP: reference data not found at %s\n", probe);
+  return NULL;
+}
+
 #endif

@@ -59,9 +59,14 @@ typedef struct hd_force_ops {
   int (*derivative)(const void *self, const hd_model *m, double t, const hd_body_state *bodies,
                     const double *x, double *xdot);
 
-  /* Commit history once per accepted step (may be NULL). */
+  /* Commit history (may be NULL): called once at the start of every step
+   * with the committed state the step starts from, after compute has been
+   * evaluated there; so compute at t_n sees history up to t_(n-1). */
   void (*advance)(void *self, const hd_model *m, double t, const hd_body_state *bodies,
                   const double *x);
+
+  /* Forget all history, as after create (hd_sim_reset); may be NULL. */
+  void (*reset)(void *self);
 
   /* Free the instance (may be NULL). Accepts self == NULL. */
   void (*destroy)(void *self);

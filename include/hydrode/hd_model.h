@@ -24,6 +24,17 @@ extern "C" {
 #define HD_NAME_MAX 64   /* longest body / joint / channel name incl. NUL */
 #define HD_PATH_MAX 1024 /* longest file path incl. NUL */
 #define HD_WORLD (-1)    /* body index meaning "the inertial frame" */
+#define HD_MAX_PROBES 9  /* wave elevation probes (channels Wave1Elev .. Wave9Elev) */
+
+struct hd_hydro_db;      /* a BEM database (hydro/hydro_db.h) */
+struct hd_radiation;     /* a fitted radiation model (hydro/radiation.h) */
+struct hd_waves;         /* an incident wave field (hydro/waves.h) */
+
+typedef enum hd_radiation_mode {
+  HD_RADIATION_NONE = 0,
+  HD_RADIATION_STATE_SPACE = 1, /* fitted state space, states integrated with the sim */
+  HD_RADIATION_CONVOLUTION = 2  /* direct convolution of the impulse response (reference) */
+} hd_radiation_mode;
 
 typedef enum hd_formulation {
   HD_MULTIBODY = 0,  /* every body is an ODE body; joints are ODE joints */
@@ -54,6 +65,15 @@ typedef struct hd_linear_hydro {
   double B_quad[36];     /* quadratic damping: F_i = -sum_j B_quad[i][j] v_j |v_j| */
   double F0[6];          /* constant force [N] and moment [N m] about ref */
   int has_added_mass;    /* 1 when A is not all zero */
+
+  /* BEM database terms (hydro.database); db is NULL without one. The
+   * database's A_inf and hydrostatic C are already added into A and C. */
+  struct hd_hydro_db *db;      /* owned by the model */
+  int db_body;                 /* which body of the database this is */
+  hd_radiation_mode radiation;
+  double radiation_tmax;       /* s, length of the impulse response used */
+  struct hd_radiation *rad;    /* radiation model built at load (owned) */
+  int excitation;              /* 1: wave excitation from the database */
 } hd_linear_hydro;
 
 typedef struct hd_body_def {
@@ -118,6 +138,10 @@ typedef struct hd_model {
   int nhydro;
   hd_linear_hydro *hydro;
   int *hydro_body;               /* body index of each hydro entry */
+
+  struct hd_waves *waves;        /* incident waves (owned), NULL for still water */
+  int nprobe;                    /* wave elevation probes */
+  double probe[HD_MAX_PROBES][2];/* m, (x, y) of each probe */
 
   hd_output_def output;
 } hd_model;

@@ -1,0 +1,159 @@
+/* Wave excitation from a database (excitation.h). */
+#include "hydro/excitation.h"
+
+#include <hydrode/hd_error.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bodies/spatial.h"
+#include "hydro/waves.h"
+
+/* Bracketing index and weight of x in ascending v[n]: v[i] <= x <= v[i+1]. */
+static int bracket(const double *v, int n, double x, double *frac) {
+  if (n == 1 || x <= v[0]) {
+    *frac = 0;
+    return 0;
+  }
+  if (x >= v[n - 1]) {
+    *frac = 1;
+    return n - 2;
+  }
+  int lo = 0, hi = n - 1;
+  while (hi - lo > 1) {
+    int mid = (lo + hi) / 2;
+    if (v[mid] <= x) lo = mid;
+    else hi = mid;
+  }
+  *frac = (x - v[lo]) / (v[hi] - v[lo]);
+  return lo;
+}
+
+void hd_excitation_coefficient(const hd_hydro_db *db, int body, double w, double heading,
+                               double re[6], double im[6]) {
+  memset(re, 0, 6 * sizeof(double));
+  memset(im, 0, 6 * sizeof(double));
+  if (db->nwx == 0 || w > db->wx[db->nwx - 1]) return;
+  /* Headings are periodic: bring the heading into the database's range. */
+  double h = heading, h0 = db->head[0];
+  while (h < h0) h += 2 * HD_PI;
+  while (h >= h0 + 2 * HD_PI) h -= 2 * HD_PI;
+  int ih0, ih1;
+  double fh;
+  if (db->nhead == 1) {
+    ih0 = ih1 = 0;
+    fh = 0;
+  } else if (h <= db->head[db->nhead - 1]) {
+    ih0 = bracket(db->head, db->nhead, h, &fh);
+    ih1 = ih0 + 1;
+  } else {
+    /* Between the last heading and the first one plus 360 degrees. */
+    ih0 = db->nhead - 1;
+    ih1 = 0;
+    double span = db->head[0] + 2 * HD_PI - db->head[ih0];
+    fh = span > 0 ? (h - db->head[ih0]) / span : 0;
+  }
+  double fw;
+  int iw = db->nwx == 1 ? 0 : bracket(db->wx, db->nwx, w, &fw);
+  if (db->nwx == 1) fw = 0;
+  int iw1 = db->nwx == 1 ? 0 : iw + 1;
+  for (int i = 0; i < 6; i++) {
+    int d = 6 * body + i;
+    double r = 0, m = 0;
+    const int fi[2] = {iw, iw1}, hi[2] = {ih0, ih1};
+    const double fwt[2] = {1 - fw, fw}, hwt[2] = {1 - fh, fh};
+    for (int a = 0; a < 2; a++)
+      for (int b = 0; b < 2; b++) {
+        size_t k = ((size_t)fi[a] * db->nhead + hi[b]) * db->ndof + d;
+        r += fwt[a] * hwt[b] * db->X_re[k];
+        m += fwt[a] * hwt[b] * db->X_im[k];
+      }
+    re[i] = r;
+    im[i] = m;
+  }
+}
+
+typedef struct exc {
+  int nh;
+  int *h;          /* hydro entries with excitation */
+  int ncomp;
+  double *Xre;     /* [nh][ncomp][6]: a_k X_re */
+  double *Xim;     /* [nh][ncomp][6]: a_k X_im */
+} exc;
+
+static void exc_destroy(void *self) {
+  exc *e = self;
+  if (!e) return;
+  free(e->h);
+  free(e->Xre);
+  free(e->Xim);
+  free(e);
+}
+
+static int exc_create(const hd_model *m, void *user, void **self, char *err, size_t n) {
+  exc *e = calloc(1, sizeof *e);
+  if (!e) return HD_ENOMEM;
+  const hd_waves *wv = m->waves;
+  e->ncomp = wv ? wv->n : 0;
+  e->h = malloc(sizeof(int) * (size_t)(m->nhydro ? m->nhydro : 1));
+  if (!e->h) {
+    exc_destroy(e);
+    return HD_ENOMEM;
+  }
+  for (int h = 0; h < m->nhydro; h++)
+    if (m->hydro[h].db && m->hydro[h].excitation) e->h[e->nh++] = h;
+  size_t sz = (size_t)(e->nh ? e->nh : 1) * (e->ncomp ? e->ncomp : 1) * 6;
+  e->Xre = calloc(sz, sizeof(double));
+  e->Xim = calloc(sz, sizeof(double));
+  if (!e->Xre || !e->Xim) {
+    exc_destroy(e);
+    return HD_ENOMEM;
+  }
+  for (int q = 0; q < e->nh; q++) {
+    const hd_linear_hydro *hy = &m->hydro[e->h[q]];
+    for (int k = 0; k < e->ncomp; k++) {
+      double re[6], im[6];
+      hd_excitation_coefficient(hy->db, hy->db_body, wv->w[k], wv->beta[k], re, im);
+      for (int i = 0; i < 6; i++) {
+        e->Xre[((size_t)q * e->ncomp + k) * 6 + i] = wv->a[k] * re[i];
+        e->Xim[((size_t)q * e->ncomp + k) * 6 + i] = wv->a[k] * im[i];
+      }
+    }
+  }
+  *self = e;
+  return 0;
+}
+
+static int exc_compute(const void *self, const hd_model *m, double t, const hd_body_state *bodies,
+                       const double *x, double *wrench) {
+  const exc *e = self;
+  const hd_waves *wv = m->waves;
+  if (!wv || e->ncomp == 0) return 0;
+  double ramp = hd_waves_ramp(wv, t);
+  for (int q = 0; q < e->nh; q++) {
+    const hd_linear_hydro *hy = &m->hydro[e->h[q]];
+    int b = m->hydro_body[e->h[q]];
+    double f[6] = {0, 0, 0, 0, 0, 0};
+    for (int k = 0; k < e->ncomp; k++) {
+      double th = wv->w[k] * t + wv->phi[k], c = cos(th), s = sin(th);
+      const double *xr = e->Xre + ((size_t)q * e->ncomp + k) * 6, *xi = e->Xim + ((size_t)q * e->ncomp + k) * 6;
+      for (int i = 0; i < 6; i++) f[i] += xr[i] * c - xi[i] * s;
+    }
+    for (int i = 0; i < 6; i++) f[i] *= ramp;
+    /* The database force acts about its reference point on the body. */
+    double p[3], d[3], w6[6];
+    hd_body_state_point(&bodies[b], hy->ref, p);
+    for (int k = 0; k < 3; k++) d[k] = p[k] - bodies[b].com[k];
+    hd_wrench_transfer(f, d, w6);
+    for (int i = 0; i < 6; i++) wrench[6 * b + i] += w6[i];
+  }
+  return 0;
+}
+
+const hd_force_ops hd_excitation_ops = {
+    .name = "Exc",
+    .description = "wave excitation",
+    .create = exc_create,
+    .compute = exc_compute,
+    .destroy = exc_destroy,
+};

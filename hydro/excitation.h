@@ -1,0 +1,21 @@
+/* Linear wave excitation from a BEM database: for every wave component k
+ * (amplitude a_k, frequency w_k, phase phi_k at the origin, heading b_k),
+ *   F_i(t) = ramp(t) sum_k Re( X_i(w_k, b_k) a_k e^{i (w_k t + phi_k)} ),
+ * with X interpolated linearly (real and imaginary parts) in frequency and
+ * in heading (periodic). Below the database's lowest frequency its value
+ * there is held (the hydrostatic limit is smooth); above the highest the
+ * excitation is zero, and that energy is reported at load. */
+#ifndef HYDRODE_HYDRO_EXCITATION_H
+#define HYDRODE_HYDRO_EXCITATION_H
+
+#include <hydrode/hd_force.h>
+
+#include "hydro/hydro_db.h"
+
+/* X of DOF block `body` (6 complex values) at w (rad/s) and heading (rad). */
+void hd_excitation_coefficient(const hd_hydro_db *db, int body, double w, double heading,
+                               double re[6], double im[6]);
+
+extern const hd_force_ops hd_excitation_ops;
+
+#endif

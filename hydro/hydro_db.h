@@ -1,0 +1,67 @@
+/* A hydrodynamic database: frequency-domain coefficients of one or more
+ * bodies from a BEM code, dimensional SI, in memory. Engine-free.
+ *
+ * DOF order per body: surge, sway, heave, roll, pitch, yaw; body k owns DOFs
+ * 6k .. 6k+5 of the ndof = 6 nbody. Matrices are row-major ndof x ndof.
+ * Everything is about the database's own reference point (the scene states
+ * where that point is on the body). Phases follow WAMIT: with the incident
+ * wave elevation at the origin eta(t) = Re(a e^{i w t}), the excitation force
+ * is F(t) = Re(X a e^{i w t}). */
+#ifndef HYDRODE_HYDRO_HYDRO_DB_H
+#define HYDRODE_HYDRO_HYDRO_DB_H
+
+#include <stddef.h>
+
+typedef struct hd_hydro_db {
+  int nbody;          /* bodies */
+  int ndof;           /* 6 nbody */
+  double rho;         /* kg/m^3 used to redimensionalise */
+  double g;           /* m/s^2 used to redimensionalise */
+  double ulen;        /* m, WAMIT length scale */
+
+  /* radiation */
+  int nw;             /* finite, non-zero frequencies, strictly ascending */
+  double *w;          /* rad/s [nw] */
+  double *A;          /* added mass [nw][ndof][ndof]: kg, kg m, kg m^2 */
+  double *B;          /* radiation damping [nw][ndof][ndof]: N s/m, N s, N m s */
+  int has_A0, has_Ainf;
+  double *A0;         /* added mass at w = 0 [ndof][ndof] (NULL if absent) */
+  double *Ainf;       /* added mass at w = infinity [ndof][ndof] (NULL if absent) */
+
+  /* excitation (diffraction + Froude-Krylov), per unit wave amplitude */
+  int nwx;            /* excitation frequencies, strictly ascending */
+  double *wx;         /* rad/s [nwx] */
+  int nhead;          /* wave headings, strictly ascending */
+  double *head;       /* rad [nhead] (direction the waves travel to, from +x towards +y) */
+  double *X_re;       /* [nwx][nhead][ndof]: N/m and N m/m */
+  double *X_im;       /* same layout */
+
+  /* hydrostatics (.hst): buoyancy-only restoring, gravity of the body not included */
+  int has_C;
+  double *C;          /* [ndof][ndof]: N/m, N/rad, N m/m, N m/rad */
+} hd_hydro_db;
+
+/* Allocate a database of nbody bodies with every array zero-filled and every
+ * count set: w/A/B for nw radiation frequencies (NULL when nw = 0), A0 and
+ * Ainf when has_A0 / has_Ainf, wx/head/X_re/X_im for nwx x nhead excitation
+ * values (NULL when either is 0), C when has_C. rho, g and ulen are left 0 for
+ * the reader to set. Returns NULL on a negative or non-positive-nbody size,
+ * on size overflow, or when memory runs out. Free with hd_hydro_db_free. */
+hd_hydro_db *hd_hydro_db_alloc(int nbody, int nw, int has_A0, int has_Ainf, int nwx, int nhead,
+                               int has_C);
+
+/* Free a database and its arrays. Accepts NULL. */
+void hd_hydro_db_free(hd_hydro_db *db);
+
+/* Read WAMIT output files sharing the root `root` (e.g. ".../barge" reads
+ * barge.1, barge.3 and barge.hst; .3 and .hst are optional, .1 is required),
+ * redimensionalised with rho (kg/m^3), g (m/s^2) and ulen (m), all > 0.
+ * Entries a file leaves out are zero; nbody is the largest mode index in any
+ * of the files over 6, rounded up; a missing .3 gives nwx = nhead = 0 and a
+ * missing .hst has_C = 0; .3 lines with PER <= 0 are skipped. Format rules
+ * are at the top of hydro/wamit.c. Returns NULL and writes a message naming
+ * the file and line ("ROOT.1:12: ...") on failure; err may be NULL. */
+hd_hydro_db *hd_wamit_read(const char *root, double rho, double g, double ulen, char *err,
+                           size_t errlen);
+
+#endif

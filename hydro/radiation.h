@@ -1,0 +1,50 @@
+/* Radiation forces of the Cummins equation,
+ *   F_rad(t) = -A_inf nu_dot - int_0^t K(t - tau) nu(tau) dtau,
+ * for a body with a BEM database. The A_inf part is the engine's implicit
+ * added mass; this file gives the memory part, two ways:
+ *   state space  - every DOF pair's K fitted by hydro/radiation_fit.c and
+ *                  its states integrated with the sim (the default);
+ *   convolution  - the direct sum over the stored velocity history with K
+ *                  sampled at the sim's dt (the reference path).
+ * nu is the velocity of the database reference point and the angular
+ * velocity, inertial frame, as in the linear theory. */
+#ifndef HYDRODE_HYDRO_RADIATION_H
+#define HYDRODE_HYDRO_RADIATION_H
+
+#include <hydrode/hd_force.h>
+#include <stdio.h>
+
+#include "hydro/hydro_db.h"
+#include "hydro/radiation_fit.h"
+
+typedef struct hd_radiation {
+  hd_radiation_mode mode;
+  double tmax;          /* s */
+  /* state space */
+  int npair;
+  hd_ss_pair *pair;     /* pairs (i, j) within the body's 6 DOFs with non-negligible K */
+  int nstate;           /* sum of the pairs' orders */
+  hd_ss_opts opts;
+  /* convolution */
+  double dt;            /* s, the sim's step */
+  int nk;               /* samples of K: t = 0 .. (nk - 1) dt */
+  double *K;            /* [nk][6][6] */
+} hd_radiation;
+
+/* Build the radiation model of body `body` of the database. For the state
+ * space, `opts` may be NULL (defaults); pairs whose K never exceeds 1e-4 of
+ * the largest diagonal K are left out. NULL with a message on failure. */
+hd_radiation *hd_radiation_build(const hd_hydro_db *db, int body, hd_radiation_mode mode,
+                                 double tmax, double dt_sim, const hd_ss_opts *opts, char *err,
+                                 size_t errlen);
+void hd_radiation_free(hd_radiation *r);
+
+/* The fit report: one line per pair (DOFs, order, errors of K and B, largest
+ * pole real part, reflected poles). */
+void hd_radiation_report(const hd_radiation *r, FILE *f);
+
+/* Force modules over every hydro entry whose radiation mode matches. */
+extern const hd_force_ops hd_radiation_ss_ops;
+extern const hd_force_ops hd_radiation_conv_ops;
+
+#endif

@@ -1,0 +1,38 @@
+/* Radiation impulse response (radiation_irf.h). */
+#include "hydro/radiation_irf.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+#include "bodies/spatial.h"
+
+double hd_irf_value(const double *w, const double *B, int nw, int stride, double t) {
+  /* Segment [wa, wb] with B linear, slope s: an antiderivative of B(w) cos(wt)
+   * is B(w) sin(wt)/t + s cos(wt)/t^2. For small w t use the trapezoid of
+   * B cos, which is exact to O((w t)^2 dw) there and free of cancellation. */
+  double sum = 0, wa = 0, Ba = 0;
+  for (int k = 0; k < nw; k++) {
+    double wb = w[k], Bb = B[(size_t)k * stride];
+    double dw = wb - wa;
+    if (wb * t < 1e-3) {
+      sum += 0.5 * dw * (Ba * cos(wa * t) + Bb * cos(wb * t));
+    } else {
+      double s = (Bb - Ba) / dw;
+      sum += (Bb * sin(wb * t) - Ba * sin(wa * t)) / t + s * (cos(wb * t) - cos(wa * t)) / (t * t);
+    }
+    wa = wb;
+    Ba = Bb;
+  }
+  return 2.0 / HD_PI * sum;
+}
+
+double *hd_irf_compute(const hd_hydro_db *db, double dt, int nt) {
+  int n = db->ndof;
+  double *K = malloc(sizeof(double) * (size_t)nt * n * n);
+  if (!K) return NULL;
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++)
+      for (int k = 0; k < nt; k++)
+        K[((size_t)k * n + i) * n + j] = hd_irf_value(db->w, db->B + (size_t)i * n + j, db->nw, n * n, k * dt);
+  return K;
+}

@@ -1,0 +1,20 @@
+/* Radiation impulse response from a database's damping:
+ *   K_ij(t) = (2/pi) int_0^inf B_ij(w) cos(w t) dw.
+ * B is taken piecewise linear between the database frequencies, with
+ * B(0) = 0, and each segment is integrated exactly (no aliasing however
+ * large t is). Tail: B is cut off at the highest database frequency
+ * (truncation); a database whose B has not decayed there shows it as a
+ * ripple of period 2 pi / w_max in K, visible in the fit report. */
+#ifndef HYDRODE_HYDRO_RADIATION_IRF_H
+#define HYDRODE_HYDRO_RADIATION_IRF_H
+
+#include "hydro/hydro_db.h"
+
+/* K_ij at one time for damping samples Bij[nw] at w[nw] (ascending, > 0). */
+double hd_irf_value(const double *w, const double *Bij, int nw, int stride, double t);
+
+/* K for every DOF pair at t_k = k dt, k = 0 .. nt-1: K[(k ndof + i) ndof + j].
+ * Returns a malloc'd array or NULL. */
+double *hd_irf_compute(const hd_hydro_db *db, double dt, int nt);
+
+#endif
