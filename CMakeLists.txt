@@ -36,6 +36,7 @@ set(HD_SOURCES
   hydro/radiation_fit.c
   hydro/radiation.c
   hydro/excitation.c
+  hydro/table_io.c
   plugin/builtin_forces.c
 )
 

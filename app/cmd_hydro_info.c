@@ -16,6 +16,7 @@
 
 #include "app/cli.h"
 #include "hydro/hydro_db.h"
+#include "hydro/radiation.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -33,13 +34,15 @@
 
 static void usage(FILE *f) {
   fprintf(f,
-          "usage: hydrode hydro-info ROOT [--rho RHO] [--g G] [--ulen L] [--json]\n"
+          "usage: hydrode hydro-info ROOT [--rho RHO] [--g G] [--ulen L] [--json] [--radiation]\n"
           "\n"
           "Reads ROOT.1 (required), ROOT.3 and ROOT.hst (optional) and prints a sanity report.\n"
           "  --rho RHO   water density used to redimensionalise, kg/m^3 (default 1025)\n"
           "  --g G       gravity, m/s^2 (default 9.80665)\n"
           "  --ulen L    WAMIT length scale ULEN, m (default 1)\n"
-          "  --json      print the report as one JSON object\n");
+          "  --json      print the report as one JSON object\n"
+          "  --radiation also fit the radiation state space of every body and print the\n"
+          "              fit report (order, errors of K(t) and B(w), poles) per DOF pair\n");
 }
 
 static int bad_usage(const char *what, const char *arg) {
@@ -426,7 +429,7 @@ static int positive(const char *s, double *out) {
 int app_cmd_hydro_info(int argc, char **argv) {
   const char *root = NULL;
   double rho = 1025, g = 9.80665, ulen = 1;
-  int json = 0;
+  int json = 0, radiation = 0;
   for (int i = 1; i < argc; i++) {
     const char *arg = argv[i];
     static const char *const valued[3] = {"--rho", "--g", "--ulen"};
@@ -450,6 +453,8 @@ int app_cmd_hydro_info(int argc, char **argv) {
       return APP_EXIT_OK;
     } else if (strcmp(arg, "--json") == 0) {
       json = 1;
+    } else if (strcmp(arg, "--radiation") == 0) {
+      radiation = 1;
     } else if (arg[0] == '-' && arg[1] != '\0') {
       return bad_usage("unknown option", arg);
     } else if (!root) {
@@ -479,6 +484,21 @@ int app_cmd_hydro_info(int argc, char **argv) {
     print_json(root, db, &r);
   } else {
     print_text(root, db, &r);
+  }
+  for (int b = 0; radiation && code == APP_EXIT_OK && b < db->nbody; b++) {
+    char msg[512];
+    /* The fit does not depend on the sim's step; 0.0125 s only sizes the
+     * unused convolution table. */
+    hd_radiation *rad = hd_radiation_build(db, b, HD_RADIATION_STATE_SPACE, 60, 0.0125, NULL, msg, sizeof msg);
+    if (!rad) {
+      fprintf(stderr, "hydrode: %s: body %d: %s\n", root, b + 1, msg);
+      code = APP_EXIT_NUMERIC;
+      break;
+    }
+    FILE *out = json ? stderr : stdout; /* keep stdout one JSON object */
+    fprintf(out, "body %d ", b + 1);
+    hd_radiation_report(rad, out);
+    hd_radiation_free(rad);
   }
   free(r.neg.f);
   free(r.spike.f);

@@ -20,7 +20,7 @@ static void usage(FILE *f) {
           "  channels SCENE  list every output channel: index, name, unit, description\n"
           "  decay FILE.out --channel NAME [--json] [--k K --m M]\n"
           "                  natural period, log decrement and damping ratio of a free decay\n"
-          "  hydro-info ROOT [--rho R] [--g G] [--ulen L] [--radiation]\n"
+          "  hydro-info ROOT [--rho R] [--g G] [--ulen L] [--json] [--radiation]\n"
           "                  sanity report of a WAMIT database (ROOT.1, .3, .hst)\n"
           "\n"
           "options:\n"

@@ -16,6 +16,11 @@ hd_require_pkg(ODE ode libode-dev)
 hd_require_pkg(YAML yaml-0.1 libyaml-dev)
 hd_require_pkg(LAPACKE lapacke liblapacke-dev)
 hd_require_pkg(OPENBLAS openblas libopenblas-dev)
+# HDF5 (named in DESIGN): WEC-Sim BEMIO databases are HDF5 files (hydro/bemio_h5.c).
+# Debian's plain "hdf5" module is the OpenMPI flavour; hydrode wants the serial one.
+hd_require_pkg(HDF5 hdf5-serial libhdf5-dev)
+# NetCDF-C: Capytaine saves its results as NetCDF-4 (hydro/capytaine_nc.c).
+hd_require_pkg(NETCDF netcdf libnetcdf-dev)
 
 # ODE must be built in double precision: hydrode's physics is double throughout.
 execute_process(COMMAND ${PKG_CONFIG_EXECUTABLE} --variable=precision ode
@@ -33,7 +38,7 @@ endif()
 find_library(HD_LIBM m)
 add_library(hd_deps INTERFACE)
 target_link_libraries(hd_deps INTERFACE
-  PkgConfig::ODE PkgConfig::YAML PkgConfig::LAPACKE PkgConfig::OPENBLAS
+  PkgConfig::ODE PkgConfig::YAML PkgConfig::LAPACKE PkgConfig::OPENBLAS PkgConfig::HDF5 PkgConfig::NETCDF
   SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
   SUNDIALS::sunmatrixdense_shared ${HD_LIBM})
 add_library(hd::deps ALIAS hd_deps)

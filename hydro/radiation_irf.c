@@ -36,3 +36,38 @@ double *hd_irf_compute(const hd_hydro_db *db, double dt, int nt) {
         K[((size_t)k * n + i) * n + j] = hd_irf_value(db->w, db->B + (size_t)i * n + j, db->nw, n * n, k * dt);
   return K;
 }
+
+static int cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+void hd_irf_ainf_ogilvie(const hd_hydro_db *db, double tmax, double *out) {
+  int n = db->ndof, nt = (int)ceil(tmax / 0.02) + 1;
+  double dt = tmax / (nt - 1);
+  double *K = malloc(sizeof(double) * (size_t)nt), *est = malloc(sizeof(double) * (size_t)(db->nw ? db->nw : 1));
+  if (!K || !est) {
+    free(K);
+    free(est);
+    for (int k = 0; k < n * n; k++) out[k] = NAN;
+    return;
+  }
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) {
+      const double *Bij = db->B + (size_t)i * n + j;
+      for (int k = 0; k < nt; k++) K[k] = hd_irf_value(db->w, Bij, db->nw, n * n, k * dt);
+      int ne = 0;
+      for (int m = 0; m < db->nw; m++) {
+        double w = db->w[m], integral = 0;
+        if (w * tmax < 2 * HD_PI) continue; /* K(t) sin(wt) must hold a full period */
+        for (int k = 0; k < nt; k++) integral += ((k == 0 || k == nt - 1) ? 0.5 : 1.0) * K[k] * sin(w * k * dt);
+        est[ne++] = db->A[((size_t)m * n + i) * n + j] + integral * dt / w;
+      }
+      /* The median is robust to frequencies spoiled by irregular-frequency
+       * spikes, which a BEM database without lid removal has. */
+      qsort(est, (size_t)ne, sizeof *est, cmp_double);
+      out[(size_t)i * n + j] = ne == 0 ? 0 : (ne % 2 ? est[ne / 2] : 0.5 * (est[ne / 2 - 1] + est[ne / 2]));
+    }
+  free(K);
+  free(est);
+}

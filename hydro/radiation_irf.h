@@ -17,4 +17,11 @@ double hd_irf_value(const double *w, const double *Bij, int nw, int stride, doub
  * Returns a malloc'd array or NULL. */
 double *hd_irf_compute(const hd_hydro_db *db, double dt, int nt);
 
+/* Infinite-frequency added mass from A(w) and K(t) by Ogilvie's relation,
+ *   A_inf = A(w) + (1/w) int_0^inf K(t) sin(w t) dt,
+ * evaluated at every database frequency in the upper half of the band and
+ * averaged (the relation holds at every w; the average smooths the
+ * truncation of K at tmax, s). out: ndof x ndof row-major. */
+void hd_irf_ainf_ogilvie(const hd_hydro_db *db, double tmax, double *out);
+
 #endif

@@ -4,6 +4,8 @@
 
 #include "hydro/hydro_db.h"
 #include "hydro/radiation.h"
+#include "hydro/radiation_irf.h"
+#include "hydro/table_io.h"
 #include "hydro/waves.h"
 
 #include <ctype.h>
@@ -443,15 +445,22 @@ static int compile_database(const sc *c, const hd_ynode *h, const char *path, co
   }
   out->db_body = (int)body;
   int o = 6 * out->db_body, n = db->ndof;
-  if (!db->has_Ainf)
-    return sc_fail(c, dbn, kp, "%s has no infinite-frequency added mass (period 0 rows)", file);
+  double *ainf = db->Ainf, *ogilvie = NULL;
+  if (!db->has_Ainf) {
+    /* No period-0 rows: A_inf from A(w) and K(t) (Ogilvie's relation). */
+    ogilvie = malloc(sizeof(double) * (size_t)n * n);
+    if (!ogilvie) return sc_nomem(c);
+    hd_irf_ainf_ogilvie(db, tmax, ogilvie);
+    ainf = ogilvie;
+  }
   for (int i = 0; i < 6; i++)
     for (int j = 0; j < 6; j++) {
       /* BEM output is symmetric only to its accuracy (the ITI barge's A15
        * and A51 differ in the 3rd digit): use the symmetric part. */
-      out->A[6 * i + j] += 0.5 * (db->Ainf[(size_t)(o + i) * n + o + j] + db->Ainf[(size_t)(o + j) * n + o + i]);
+      out->A[6 * i + j] += 0.5 * (ainf[(size_t)(o + i) * n + o + j] + ainf[(size_t)(o + j) * n + o + i]);
       if (hst && db->has_C) out->C[6 * i + j] += db->C[(size_t)(o + i) * n + o + j];
     }
+  free(ogilvie);
   out->radiation = (hd_radiation_mode)rad;
   out->radiation_tmax = tmax;
   out->excitation = exc && db->nwx > 0;
@@ -465,8 +474,10 @@ static int compile_database(const sc *c, const hd_ynode *h, const char *path, co
 static int compile_waves(const sc *c, const hd_ynode *root, hd_model *m) {
   static const char *const keys[] = {"type", "height", "period", "phase", "heading", "hs", "tp",
                                      "gamma", "omega_min", "omega_max", "components", "bins",
-                                     "seed", "ramp", "probes", NULL};
-  static const char *const kinds[] = {"none", "regular", "jonswap", "pierson-moskowitz", NULL};
+                                     "seed", "ramp", "probes", "spectrum_file", "elevation_file",
+                                     NULL};
+  static const char *const kinds[] = {"none", "regular", "jonswap", "pierson-moskowitz", "spectrum",
+                                      "elevation", NULL};
   static const char *const bins[] = {"equal-frequency", "equal-energy", NULL};
   const hd_ynode *w = hd_ynode_get(root, "waves");
   const char *p = "waves";
@@ -479,7 +490,8 @@ static int compile_waves(const sc *c, const hd_ynode *root, hd_model *m) {
   hd_waves_def d = hd_waves_default();
   int kind = 0, bin = 0;
   double heading = 0, phase = 0, ncomp = d.ncomp, seed = (double)d.seed;
-  if ((rc = get_choice(c, w, p, "type", kinds, "none, regular, jonswap or pierson-moskowitz", &kind)) ||
+  if ((rc = get_choice(c, w, p, "type", kinds,
+                       "none, regular, jonswap, pierson-moskowitz, spectrum or elevation", &kind)) ||
       (rc = get_choice(c, w, p, "bins", bins, "equal-frequency or equal-energy", &bin)) ||
       (rc = get_number(c, w, p, "height", 0.0, 0, &d.height)) ||
       (rc = get_number(c, w, p, "period", 0.0, 1, &d.period)) ||
@@ -493,7 +505,8 @@ static int compile_waves(const sc *c, const hd_ynode *root, hd_model *m) {
       (rc = get_number(c, w, p, "seed", 0.0, 0, &seed)) ||
       (rc = get_number(c, w, p, "ramp", 0.0, 0, &d.ramp)))
     return rc;
-  static const int kind_of[] = {HD_WAVES_NONE, HD_WAVES_REGULAR, HD_WAVES_JONSWAP, HD_WAVES_PM};
+  static const int kind_of[] = {HD_WAVES_NONE, HD_WAVES_REGULAR, HD_WAVES_JONSWAP, HD_WAVES_PM,
+                                HD_WAVES_SPECTRUM, HD_WAVES_ELEVATION};
   d.kind = (hd_wave_kind)kind_of[kind];
   d.bins = (hd_wave_bins)bin;
   d.heading = heading * SC_DEG;
@@ -507,9 +520,10 @@ static int compile_waves(const sc *c, const hd_ynode *root, hd_model *m) {
     return sc_fail(c, hd_ynode_get(w, ncomp != floor(ncomp) ? "components" : "seed"), kp,
                    "must be a whole number");
   }
-  const char *need = d.kind == HD_WAVES_REGULAR ? "period" : d.kind >= HD_WAVES_JONSWAP ? "tp" : NULL;
+  int spectral = d.kind == HD_WAVES_JONSWAP || d.kind == HD_WAVES_PM;
+  const char *need = d.kind == HD_WAVES_REGULAR ? "period" : spectral ? "tp" : NULL;
   if (need && (rc = require(c, w, p, need))) return rc;
-  if (d.kind >= HD_WAVES_JONSWAP && (rc = require(c, w, p, "hs"))) return rc;
+  if (spectral && (rc = require(c, w, p, "hs"))) return rc;
   if (d.kind == HD_WAVES_REGULAR && (rc = require(c, w, p, "height"))) return rc;
   const hd_ynode *pr = hd_ynode_get(w, "probes");
   if (pr) {
@@ -526,7 +540,52 @@ static int compile_waves(const sc *c, const hd_ynode *root, hd_model *m) {
     m->nprobe = pr->n;
   }
   if (d.kind == HD_WAVES_NONE) return 0;
+  /* Tables: a user spectrum (w rad/s, S m^2 s/rad) or an elevation record at
+   * the origin (t s, eta m, uniform steps). */
+  double *tab = NULL, *col0 = NULL, *col1 = NULL;
+  int nrow = 0;
+  const char *fkey = d.kind == HD_WAVES_SPECTRUM ? "spectrum_file" : d.kind == HD_WAVES_ELEVATION ? "elevation_file" : NULL;
+  if (fkey) {
+    char name[HD_PATH_MAX], file[HD_PATH_MAX + 256];
+    const hd_ynode *fn = hd_ynode_get(w, fkey);
+    if ((rc = require(c, w, p, fkey))) return rc;
+    sub(kp, p, fkey);
+    if ((rc = as_string(c, fn, kp, name, sizeof name))) return rc;
+    scene_relative(c, name, file, sizeof file);
+    if (hd_table_read(file, 2, &tab, &nrow, msg, sizeof msg)) return sc_fail(c, fn, kp, "%s", msg);
+    col0 = malloc(sizeof(double) * (size_t)nrow);
+    col1 = malloc(sizeof(double) * (size_t)nrow);
+    if (!col0 || !col1) {
+      free(tab);
+      free(col0);
+      free(col1);
+      return sc_nomem(c);
+    }
+    for (int r = 0; r < nrow; r++) {
+      col0[r] = tab[2 * r];
+      col1[r] = tab[2 * r + 1];
+    }
+    free(tab);
+    if (d.kind == HD_WAVES_SPECTRUM) {
+      d.ns = nrow;
+      d.spec_w = col0;
+      d.spec_S = col1;
+    } else {
+      double dt = nrow > 1 ? col0[1] - col0[0] : 0;
+      for (int r = 1; r < nrow; r++)
+        if (fabs(col0[r] - col0[r - 1] - dt) > 1e-6 * fabs(dt)) {
+          free(col0);
+          free(col1);
+          return sc_fail(c, fn, kp, "%s: time steps must be uniform (row %d)", file, r + 1);
+        }
+      d.nt = nrow;
+      d.dt_series = dt;
+      d.series = col1;
+    }
+  }
   m->waves = hd_waves_create(&d, msg, sizeof msg);
+  free(col0);
+  free(col1);
   if (!m->waves) return sc_fail(c, w, p, "%s", msg);
   return 0;
 }

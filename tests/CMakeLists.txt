@@ -47,3 +47,5 @@ hd_add_test(test_decay_tool app/test_decay_tool.c verify ${CMAKE_SOURCE_DIR}/app
 add_dependencies(test_decay_tool hydrode_cli)
 hd_add_test(test_radiation hydro/test_radiation.c verify)
 add_dependencies(test_wamit hydrode_cli)
+hd_add_test(test_excitation hydro/test_excitation.c verify)
+hd_add_test(test_wave_scene hydro/test_wave_scene.c verify)

@@ -138,6 +138,25 @@ static void test_iti_barge_fit(void **state) {
   hd_hydro_db_free(db);
 }
 
+/* A_inf recovered from A(w) and B(w) alone (Ogilvie's relation) against the
+ * infinite-frequency rows WAMIT computed directly. */
+static void test_iti_ogilvie_ainf(void **state) {
+  const char *root = tu_iti_wamit();
+  if (!root) skip();
+  char err[512];
+  hd_hydro_db *db = hd_wamit_read(root, 1025, 9.80665, 1, err, sizeof err);
+  assert_non_null(db);
+  assert_true(db->has_Ainf);
+  double A[36];
+  hd_irf_ainf_ogilvie(db, 60, A);
+  for (int i = 0; i < 6; i++) {
+    double rel = A[7 * i] / db->Ainf[7 * i] - 1;
+    printf("A_inf[%d][%d]: Ogilvie %.5e, WAMIT %.5e (%+.2e)\n", i + 1, i + 1, A[7 * i], db->Ainf[7 * i], rel);
+    assert_true(fabs(rel) < 0.02);
+  }
+  hd_hydro_db_free(db);
+}
+
 /* Done-when 2: state-space and direct-convolution radiation forces of the ITI
  * barge (with the turbine's mass, free floating) in a 300 s JONSWAP sea. */
 static void record_rad(const char *mode, double *out[3], int n) {
@@ -185,6 +204,7 @@ int main(void) {
       cmocka_unit_test(test_fit_recovers_known_system),
       cmocka_unit_test(test_fit_enforces_stability),
       cmocka_unit_test(test_iti_barge_fit),
+      cmocka_unit_test(test_iti_ogilvie_ainf),
       cmocka_unit_test(test_iti_state_space_vs_convolution),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -1,0 +1,75 @@
+/* The linear frequency-domain model of one floating rigid body: mass,
+ * added mass, damping and stiffness matrices at a frequency, response
+ * amplitude operators (RAOs) and undamped natural periods. Engine-free:
+ * reads the compiled model only.
+ *
+ * The body is the rigid cluster (bodies welded by fixed joints) that holds
+ * hydro entry `hydro`; everything is about that entry's reference point p,
+ * inertial axes, undisplaced configuration, DOF order surge..yaw, and the
+ * motion is xi = (displacement of p, small rotation). Time convention as
+ * the database (WAMIT): xi(t) = Re(X a e^{i w t}) for the incident wave
+ * eta(0, 0, t) = Re(a e^{i w t}) at the origin.
+ *
+ * Equations (docs/theory/hydro.md, "Frequency domain"):
+ *   [-w^2 (M + A(w)) + i w B(w) + C] X = F(w, heading)
+ *   M    rigid mass matrix of the cluster about p (composite mass, first
+ *        moments m (x_G - p), inertia about p);
+ *   A(w) the scene's constant added mass (hydro.A minus the database's
+ *        A_inf) plus the database's A(w), interpolated linearly in w;
+ *   B(w) the database's radiation damping, interpolated likewise, plus the
+ *        scene's linear damping B_lin;
+ *   C    hydro.C (the database's .hst plus the scene's stiffness) plus the
+ *        geometric stiffness of the constant forces -- the weight at the
+ *        composite CM and each entry's constant force F0 at its reference
+ *        point: C[3+i][3+j] -= (S(F) S(e))_ij, e = point - p, S(a) b = a x b;
+ *        for the weight alone C44 += -m g z, C55 += -m g z, C46 += m g x,
+ *        C56 += m g y with (x, y, z) = x_G - p.
+ * Every hydro entry of the cluster contributes, its matrices transferred to
+ * p (T^T X T). Quadratic damping (nonlinear) is left out.
+ *
+ * Database values between frequencies are linear in w. Below the lowest
+ * database frequency A goes linearly to A(0) when the database has it
+ * (held otherwise) and B linearly to 0 at w = 0, as the time domain's
+ * impulse response assumes (hydro/radiation_irf.h); above the highest both
+ * are held; w = INFINITY gives A = A_inf, B = B_lin.
+ *
+ * Every function returns 0, HD_EINVAL (NULL pointer, bad index or
+ * frequency, a cluster that is grounded or has a hinge or slider joint, no
+ * excitation for the RAO), HD_ENOMEM, or HD_ENUMERIC (singular system). */
+#ifndef HYDRODE_HYDRO_FREQUENCY_DOMAIN_H
+#define HYDRODE_HYDRO_FREQUENCY_DOMAIN_H
+
+#include <complex.h>
+#include <hydrode/hd_model.h>
+
+/* The four 6x6 row-major matrices at w (rad/s, >= 0, or INFINITY):
+ * M (kg, kg m, kg m^2), A (same), B (N s/m, N s, N m s), C (N/m, N, N m/rad).
+ * Any output may be NULL. */
+int hd_fd_system(const hd_model *m, int hydro, double w, double M[36], double A[36], double B[36],
+                 double C[36]);
+
+/* Excitation per unit wave amplitude about p at w (rad/s, > 0) and heading
+ * (rad): the database's X of every entry of the cluster, transferred to p
+ * (N/m, N m/m). Zero above the database's frequencies. */
+int hd_fd_excitation(const hd_model *m, int hydro, double w, double heading, double complex F[6]);
+
+/* RAO at w (rad/s, > 0) and heading (rad): X (m/m for surge, sway, heave;
+ * rad/m for roll, pitch, yaw) solving the system above (LAPACKE_zgesv).
+ * Needs a database with excitation in the cluster. */
+int hd_fd_rao(const hd_model *m, int hydro, double w, double heading, double complex X[6]);
+
+/* Undamped natural period (s) of each DOF alone: the root w of
+ * w^2 (M_ii + A_ii(w)) = C_ii (bisection on w, A depends on w), T = 2 pi / w;
+ * 0 for a DOF with C_ii <= 0 or M_ii + A_ii <= 0. */
+int hd_fd_natural_periods(const hd_model *m, int hydro, double T[6]);
+
+/* The coupled version: the undamped modes det(-w^2 (M + A(w)) + C) = 0,
+ * each found by fixed-point iteration on w of the generalised eigenproblem
+ * C v = w^2 (M + A(w)) v. T[i] (s) is the period of the mode whose
+ * eigenvector has the largest share of DOF i (kinetic-energy weights
+ * (M + A)_ii v_i^2), 0 for a zero or negative stiffness mode. Coupling
+ * matters where a DOF has no restoring: a free-surging barge pitches about
+ * a point that is not p, with less effective inertia. */
+int hd_fd_natural_periods_coupled(const hd_model *m, int hydro, double T[6]);
+
+#endif
