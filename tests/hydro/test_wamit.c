@@ -494,9 +494,12 @@ static void test_cli_hydro_info(void **state) {
   free(out);
   free(err);
 
+  /* The radiation fit report: every pair listed with its order and errors. */
   code = run_cli(dir, "'" BARGE "' --radiation", &out, &err);
-  assert_int_equal(code, 1);
-  assert_non_null(strstr(err, "--radiation"));
+  assert_int_equal(code, 0);
+  assert_non_null(strstr(out, "radiation state space"));
+  assert_non_null(strstr(out, "heave-heave"));
+  assert_null(strstr(out, " NO\n"));
   free(out);
   free(err);
 
