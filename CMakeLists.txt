@@ -31,12 +31,18 @@ set(HD_SOURCES
   hydro/linear_hydro.c
   hydro/hydro_db.c
   hydro/wamit.c
+  hydro/bemio_h5.c
+  hydro/capytaine_nc.c
   hydro/waves.c
   hydro/radiation_irf.c
   hydro/radiation_fit.c
   hydro/radiation.c
   hydro/excitation.c
+  hydro/frequency_domain.c
   hydro/table_io.c
+  hydro/drag.c
+  hydro/wamit_drift.c
+  hydro/mean_drift.c
   plugin/builtin_forces.c
 )
 
@@ -55,7 +61,7 @@ set_target_properties(hydrode PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # ---- the command-line tool -----------------------------------------------
 add_executable(hydrode_cli app/main.c app/cmd_run.c app/progress.c app/decay.c app/cmd_decay.c
-  app/cmd_hydro_info.c)
+  app/cmd_hydro_info.c app/rao.c app/cmd_rao.c)
 set_target_properties(hydrode_cli PROPERTIES OUTPUT_NAME hydrode)
 target_include_directories(hydrode_cli PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(hydrode_cli PRIVATE hydrode_static)

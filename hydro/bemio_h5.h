@@ -35,8 +35,10 @@
  * rho * rho may differ from x in the last bit), and BEMIO has no A(0),
  * off-diagonal C blocks, ULEN or radian headings. So the writer also stores
  * the database exactly, dimensional and row-major as in hd_hydro_db, under
- * /hydrode/{nbody,rho,g,ulen,w,A,B,A0,Ainf,wx,head,X_re,X_im,C} (WEC-Sim
- * ignores the group). The reader uses that copy only when normalising it
+ * /hydrode/{nbody,rho,g,ulen,w,A,B,A0,Ainf,wx,head,X_re,X_im,C,wd,headd,D}
+ * (WEC-Sim ignores the group). Mean drift (wd, headd, D) is kept only there:
+ * BEMIO's mean_drift datasets are not written (their normalisation is not
+ * established here) and not read. The reader uses that copy only when normalising it
  * reproduces every BEMIO dataset it reads bit for bit, so a file whose BEMIO
  * data were edited afterwards is read from the BEMIO data. */
 #ifndef HYDRODE_HYDRO_BEMIO_H5_H

@@ -29,48 +29,54 @@ static int bracket(const double *v, int n, double x, double *frac) {
   return lo;
 }
 
-void hd_excitation_coefficient(const hd_hydro_db *db, int body, double w, double heading,
-                               double re[6], double im[6]) {
-  memset(re, 0, 6 * sizeof(double));
-  memset(im, 0, 6 * sizeof(double));
-  if (db->nwx == 0 || w > db->wx[db->nwx - 1]) return;
-  /* Headings are periodic: bring the heading into the database's range. */
-  double h = heading, h0 = db->head[0];
+int hd_grid_weights(const double *wv, int nw, const double *hv, int nh, double w, double heading,
+                    size_t idx[4], double wt[4]) {
+  if (nw == 0 || nh == 0 || w > wv[nw - 1]) return -1;
+  /* Headings are periodic: bring the heading into the grid's range. */
+  double h = heading, h0 = hv[0];
   while (h < h0) h += 2 * HD_PI;
   while (h >= h0 + 2 * HD_PI) h -= 2 * HD_PI;
   int ih0, ih1;
   double fh;
-  if (db->nhead == 1) {
+  if (nh == 1) {
     ih0 = ih1 = 0;
     fh = 0;
-  } else if (h <= db->head[db->nhead - 1]) {
-    ih0 = bracket(db->head, db->nhead, h, &fh);
+  } else if (h <= hv[nh - 1]) {
+    ih0 = bracket(hv, nh, h, &fh);
     ih1 = ih0 + 1;
   } else {
     /* Between the last heading and the first one plus 360 degrees. */
-    ih0 = db->nhead - 1;
+    ih0 = nh - 1;
     ih1 = 0;
-    double span = db->head[0] + 2 * HD_PI - db->head[ih0];
-    fh = span > 0 ? (h - db->head[ih0]) / span : 0;
+    double span = hv[0] + 2 * HD_PI - hv[ih0];
+    fh = span > 0 ? (h - hv[ih0]) / span : 0;
   }
-  double fw;
-  int iw = db->nwx == 1 ? 0 : bracket(db->wx, db->nwx, w, &fw);
-  if (db->nwx == 1) fw = 0;
-  int iw1 = db->nwx == 1 ? 0 : iw + 1;
-  for (int i = 0; i < 6; i++) {
-    int d = 6 * body + i;
-    double r = 0, m = 0;
-    const int fi[2] = {iw, iw1}, hi[2] = {ih0, ih1};
-    const double fwt[2] = {1 - fw, fw}, hwt[2] = {1 - fh, fh};
-    for (int a = 0; a < 2; a++)
-      for (int b = 0; b < 2; b++) {
-        size_t k = ((size_t)fi[a] * db->nhead + hi[b]) * db->ndof + d;
-        r += fwt[a] * hwt[b] * db->X_re[k];
-        m += fwt[a] * hwt[b] * db->X_im[k];
-      }
-    re[i] = r;
-    im[i] = m;
-  }
+  double fw = 0;
+  int iw = nw == 1 ? 0 : bracket(wv, nw, w, &fw);
+  int iw1 = nw == 1 ? 0 : iw + 1;
+  const int fi[2] = {iw, iw1}, hi[2] = {ih0, ih1};
+  const double fwt[2] = {1 - fw, fw}, hwt[2] = {1 - fh, fh};
+  for (int a = 0; a < 2; a++)
+    for (int b = 0; b < 2; b++) {
+      idx[2 * a + b] = (size_t)fi[a] * nh + hi[b];
+      wt[2 * a + b] = fwt[a] * hwt[b];
+    }
+  return 0;
+}
+
+void hd_excitation_coefficient(const hd_hydro_db *db, int body, double w, double heading,
+                               double re[6], double im[6]) {
+  memset(re, 0, 6 * sizeof(double));
+  memset(im, 0, 6 * sizeof(double));
+  size_t idx[4];
+  double wt[4];
+  if (hd_grid_weights(db->wx, db->nwx, db->head, db->nhead, w, heading, idx, wt)) return;
+  for (int i = 0; i < 6; i++)
+    for (int q = 0; q < 4; q++) {
+      size_t k = idx[q] * db->ndof + 6 * body + i;
+      re[i] += wt[q] * db->X_re[k];
+      im[i] += wt[q] * db->X_im[k];
+    }
 }
 
 typedef struct exc {

@@ -12,6 +12,12 @@
 
 #include "hydro/hydro_db.h"
 
+/* Bilinear weights on a (frequency, heading) grid: entries idx[q] (= iw nh +
+ * ih) with weights wt[q], q = 0..3; headings periodic, frequencies below the
+ * grid held at its first value. -1 (no weights) above the grid's top. */
+int hd_grid_weights(const double *wv, int nw, const double *hv, int nh, double w, double heading,
+                    size_t idx[4], double wt[4]);
+
 /* X of DOF block `body` (6 complex values) at w (rad/s) and heading (rad). */
 void hd_excitation_coefficient(const hd_hydro_db *db, int body, double w, double heading,
                                double re[6], double im[6]);

@@ -31,7 +31,9 @@
  * database frequency A goes linearly to A(0) when the database has it
  * (held otherwise) and B linearly to 0 at w = 0, as the time domain's
  * impulse response assumes (hydro/radiation_irf.h); above the highest both
- * are held; w = INFINITY gives A = A_inf, B = B_lin.
+ * are held; w = INFINITY gives A = A_inf, B = B_lin. An entry with
+ * `radiation: none` has no memory in the time domain, and here A = hydro.A
+ * (A_inf included) and B = B_lin at every w.
  *
  * Every function returns 0, HD_EINVAL (NULL pointer, bad index or
  * frequency, a cluster that is grounded or has a hinge or slider joint, no

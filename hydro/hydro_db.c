@@ -3,8 +3,16 @@
  * one place. */
 #include "hydro/hydro_db.h"
 
+#include "hydro/bemio_h5.h"
+#include "hydro/capytaine_nc.h"
+
+#include <math.h>
 #include <stdint.h>
+#include <stdio.h>
+#include <stdarg.h>
 #include <stdlib.h>
+#include <string.h>
+#include <strings.h>
 
 /* calloc of a*b*c doubles, NULL on overflow; n = 0 gives NULL without error. */
 static double *zeros(size_t a, size_t b, size_t c, int *fail) {
@@ -69,5 +77,68 @@ void hd_hydro_db_free(hd_hydro_db *db) {
   free(db->X_re);
   free(db->X_im);
   free(db->C);
+  free(db->wd);
+  free(db->headd);
+  free(db->D);
   free(db);
+}
+
+static void scale(double *v, size_t n, double s) {
+  if (v)
+    for (size_t i = 0; i < n; i++)
+      v[i] *= s;
+}
+
+int hd_hydro_db_rescale(hd_hydro_db *db, double rho, double g) {
+  if (!db || !(isfinite(rho) && rho > 0) || !(isfinite(g) && g > 0))
+    return -1;
+  if (rho == db->rho && g == db->g)
+    return 0;
+  const size_t nn = (size_t)db->ndof * (size_t)db->ndof;
+  const double sa = rho / db->rho, sx = (rho * g) / (db->rho * db->g);
+  scale(db->A, (size_t)db->nw * nn, sa);
+  scale(db->B, (size_t)db->nw * nn, sa);
+  scale(db->A0, nn, sa);
+  scale(db->Ainf, nn, sa);
+  scale(db->X_re, (size_t)db->nwx * (size_t)db->nhead * (size_t)db->ndof, sx);
+  scale(db->X_im, (size_t)db->nwx * (size_t)db->nhead * (size_t)db->ndof, sx);
+  scale(db->C, nn, sx);
+  scale(db->D, (size_t)db->nwd * (size_t)db->nheadd * (size_t)db->ndof, sx);
+  db->rho = rho;
+  db->g = g;
+  return 0;
+}
+
+static int has_ext(const char *path, const char *ext) {
+  size_t n = strlen(path), m = strlen(ext);
+  return n > m && strcasecmp(path + n - m, ext) == 0;
+}
+
+hd_hydro_db *hd_hydro_db_load(const char *path, double rho, double g, double ulen, char *err,
+                              size_t errlen) {
+  if (!path)
+    return hd_wamit_read(path, rho, g, ulen, err, errlen); /* its message */
+  int h5 = has_ext(path, ".h5"), nc = has_ext(path, ".nc");
+  if (!h5 && !nc)
+    return hd_wamit_read(path, rho, g, ulen, err, errlen);
+  if (!(isfinite(rho) && rho > 0) || !(isfinite(g) && g > 0) || ulen != 1) {
+    if (err && errlen)
+      snprintf(err, errlen, "%s: %s", path,
+               ulen != 1 ? "ulen applies to WAMIT files only (must be 1 here)"
+                         : "rho and g must be positive");
+    return NULL;
+  }
+  hd_hydro_db *db = h5 ? hd_bemio_read(path, err, errlen)
+                       : hd_capytaine_read(path, rho, g, err, errlen);
+  if (db)
+    hd_hydro_db_rescale(db, rho, g);
+  return db;
+}
+
+void hd_db_error(char *err, size_t errlen, const char *fmt, ...) {
+  if (!err || errlen == 0) return;
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(err, errlen, fmt, ap);
+  va_end(ap);
 }

@@ -36,6 +36,15 @@ typedef struct hd_hydro_db {
   double *X_re;       /* [nwx][nhead][ndof]: N/m and N m/m */
   double *X_im;       /* same layout */
 
+  /* mean drift (.9 pressure integration, else .8 momentum), per unit wave
+   * amplitude squared, unidirectional (BETA1 = BETA2): F = a^2 D */
+  int has_drift;
+  int nwd;            /* drift frequencies, ascending */
+  double *wd;         /* rad/s [nwd] */
+  int nheadd;         /* drift headings, ascending */
+  double *headd;      /* rad [nheadd] */
+  double *D;          /* [nwd][nheadd][ndof]: N/m^2, N m/m^2 */
+
   /* hydrostatics (.hst): buoyancy-only restoring, gravity of the body not included */
   int has_C;
   double *C;          /* [ndof][ndof]: N/m, N/rad, N m/m, N m/rad */
@@ -50,6 +59,15 @@ typedef struct hd_hydro_db {
 hd_hydro_db *hd_hydro_db_alloc(int nbody, int nw, int has_A0, int has_Ainf, int nwx, int nhead,
                                int has_C);
 
+/* Read ROOT.9 (or, without it, ROOT.8) into db's mean-drift arrays; none
+ * present is not an error (has_drift stays 0). 0, or HD_E... with
+ * "FILE:LINE: what" in err. Called by hd_wamit_read. */
+int hd_wamit_read_drift(hd_hydro_db *db, const char *root, char *err, size_t errlen);
+
+/* printf into a caller's message buffer (err may be NULL, errlen 0): the
+ * readers' one way to report. */
+void hd_db_error(char *err, size_t errlen, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+
 /* Free a database and its arrays. Accepts NULL. */
 void hd_hydro_db_free(hd_hydro_db *db);
 
@@ -63,5 +81,23 @@ void hd_hydro_db_free(hd_hydro_db *db);
  * the file and line ("ROOT.1:12: ...") on failure; err may be NULL. */
 hd_hydro_db *hd_wamit_read(const char *root, double rho, double g, double ulen, char *err,
                            size_t errlen);
+
+/* Rescale a dimensional database to another rho and g (both > 0): A, B, A0
+ * and Ainf by rho/db->rho, X, C and D by rho g/(db->rho db->g), then set
+ * db->rho and db->g. Exact (nothing changes) when they are equal. Linear
+ * potential-flow coefficients scale so; this is how WEC-Sim applies its
+ * simulation's rho to a normalised BEMIO file. Returns 0, or -1 on a NULL db
+ * or a non-positive rho or g (db unchanged). */
+int hd_hydro_db_rescale(hd_hydro_db *db, double rho, double g);
+
+/* Load a database by the file's extension: ".h5" (any case) is a WEC-Sim
+ * BEMIO file (hd_bemio_read), ".nc" a Capytaine NetCDF file
+ * (hd_capytaine_read); both are then rescaled to rho and g
+ * (hd_hydro_db_rescale) and refuse ulen != 1 (their data are dimensional or
+ * normalised by rho and g only). Anything else is a WAMIT root
+ * (hd_wamit_read with rho, g, ulen). Returns NULL with the reader's message
+ * in err on failure; err may be NULL. */
+hd_hydro_db *hd_hydro_db_load(const char *path, double rho, double g, double ulen, char *err,
+                              size_t errlen);
 
 #endif

@@ -55,14 +55,6 @@ typedef struct wamit_file {
   size_t n, cap;
 } wamit_file;
 
-static void set_err(char *err, size_t errlen, const char *fmt, ...) {
-  if (!err || errlen == 0)
-    return;
-  va_list ap;
-  va_start(ap, fmt);
-  vsnprintf(err, errlen, fmt, ap);
-  va_end(ap);
-}
 
 /* A finite double filling the whole token. */
 static int parse_real(const char *tok, double *out) {
@@ -134,7 +126,7 @@ static int parse_record(wamit_kind kind, char **tok, int ntok, wamit_rec *r, con
   r->line = line;
   /* In .1 the period decides the width: no damping column at w = 0, inf. */
   if (kind != FILE_HST && ntok > 0 && parse_real(tok[0], &r->per) != 0) {
-    set_err(err, errlen, "%s:%d: PER: '%s' is not a finite number", path, line, tok[0]);
+    hd_db_error(err, errlen, "%s:%d: PER: '%s' is not a finite number", path, line, tok[0]);
     return -1;
   }
   int want = lay->ncol;
@@ -142,10 +134,10 @@ static int parse_record(wamit_kind kind, char **tok, int ntok, wamit_rec *r, con
     want = 4;
   if (ntok != want) {
     if (ntok > WAMIT_MAX_COLS)
-      set_err(err, errlen, "%s:%d: expected %d columns (%s), got more than %d", path, line, want,
+      hd_db_error(err, errlen, "%s:%d: expected %d columns (%s), got more than %d", path, line, want,
               column_list(kind, want), WAMIT_MAX_COLS);
     else
-      set_err(err, errlen, "%s:%d: expected %d columns (%s), got %d", path, line, want,
+      hd_db_error(err, errlen, "%s:%d: expected %d columns (%s), got %d", path, line, want,
               column_list(kind, want), ntok);
     return -1;
   }
@@ -156,7 +148,7 @@ static int parse_record(wamit_kind kind, char **tok, int ntok, wamit_rec *r, con
     if (role == COL_I || role == COL_J) {
       int m;
       if (parse_mode(tok[c], &m) != 0) {
-        set_err(err, errlen, "%s:%d: %s: '%s' is not a mode index 1..%d", path, line,
+        hd_db_error(err, errlen, "%s:%d: %s: '%s' is not a mode index 1..%d", path, line,
                 lay->name[c], tok[c], WAMIT_MAX_MODE);
         return -1;
       }
@@ -165,7 +157,7 @@ static int parse_record(wamit_kind kind, char **tok, int ntok, wamit_rec *r, con
     }
     double v;
     if (parse_real(tok[c], &v) != 0) {
-      set_err(err, errlen, "%s:%d: %s: '%s' is not a finite number", path, line, lay->name[c],
+      hd_db_error(err, errlen, "%s:%d: %s: '%s' is not a finite number", path, line, lay->name[c],
               tok[c]);
       return -1;
     }
@@ -186,7 +178,7 @@ static int read_file(wamit_file *f, wamit_kind kind, int required, char *err, si
   if (!fp) {
     if (!required && errno == ENOENT)
       return 0;
-    set_err(err, errlen, "%s: cannot open: %s", f->path, strerror(errno));
+    hd_db_error(err, errlen, "%s: cannot open: %s", f->path, strerror(errno));
     return -1;
   }
   f->present = 1;
@@ -224,17 +216,17 @@ static int read_file(wamit_file *f, wamit_kind kind, int required, char *err, si
     if (kind == FILE_3 && r.per <= 0)
       continue;
     if (push(f, &r) != 0) {
-      set_err(err, errlen, "%s:%d: out of memory", f->path, line);
+      hd_db_error(err, errlen, "%s:%d: out of memory", f->path, line);
       rc = -1;
       break;
     }
   }
   if (rc == 0 && ferror(fp)) {
-    set_err(err, errlen, "%s: read error", f->path);
+    hd_db_error(err, errlen, "%s: read error", f->path);
     rc = -1;
   }
   if (rc == 0 && ndata == 0) {
-    set_err(err, errlen, "%s: no data lines", f->path);
+    hd_db_error(err, errlen, "%s: no data lines", f->path);
     rc = -1;
   }
   free(buf);
@@ -288,7 +280,7 @@ static int check_duplicates(const wamit_file *f, keyed *k, char *err, size_t err
   qsort(k, f->n, sizeof *k, cmp_keyed);
   for (size_t q = 1; q < f->n; q++)
     if (k[q].key == k[q - 1].key) {
-      set_err(err, errlen, "%s:%d: entry given twice (first at line %d)", f->path, k[q].r->line,
+      hd_db_error(err, errlen, "%s:%d: entry given twice (first at line %d)", f->path, k[q].r->line,
               k[q - 1].r->line);
       return -1;
     }
@@ -299,7 +291,7 @@ static int finite_or_fail(double v, const wamit_file *f, const wamit_rec *r, cha
                           size_t errlen) {
   if (isfinite(v))
     return 0;
-  set_err(err, errlen, "%s:%d: value overflows once redimensionalised", f->path, r->line);
+  hd_db_error(err, errlen, "%s:%d: value overflows once redimensionalised", f->path, r->line);
   return -1;
 }
 
@@ -310,7 +302,7 @@ static int fill_radiation(hd_hydro_db *db, const wamit_file *f, const double *pe
   const double rho = db->rho, L = db->ulen;
   keyed *k = malloc(f->n * sizeof *k);
   if (!k) {
-    set_err(err, errlen, "%s: out of memory", f->path);
+    hd_db_error(err, errlen, "%s: out of memory", f->path);
     return -1;
   }
   for (size_t q = 0; q < f->n; q++) {
@@ -350,7 +342,7 @@ static int fill_excitation(hd_hydro_db *db, const wamit_file *f, const double *p
   const int n = db->ndof;
   keyed *k = malloc(f->n * sizeof *k);
   if (!k) {
-    set_err(err, errlen, "%s: out of memory", f->path);
+    hd_db_error(err, errlen, "%s: out of memory", f->path);
     return -1;
   }
   for (size_t q = 0; q < f->n; q++) {
@@ -381,7 +373,7 @@ static int fill_hydrostatics(hd_hydro_db *db, const wamit_file *f, char *err, si
   const int n = db->ndof;
   keyed *k = malloc(f->n * sizeof *k);
   if (!k) {
-    set_err(err, errlen, "%s: out of memory", f->path);
+    hd_db_error(err, errlen, "%s: out of memory", f->path);
     return -1;
   }
   for (size_t q = 0; q < f->n; q++) {
@@ -450,13 +442,13 @@ static int build_axes(const wamit_file *f1, const wamit_file *f3, wamit_axes *ax
 
 hd_hydro_db *hd_wamit_read(const char *root, double rho, double g, double ulen, char *err,
                            size_t errlen) {
-  set_err(err, errlen, "%s", "");
+  hd_db_error(err, errlen, "%s", "");
   if (!root || !root[0]) {
-    set_err(err, errlen, "hd_wamit_read: no file root given");
+    hd_db_error(err, errlen, "hd_wamit_read: no file root given");
     return NULL;
   }
   if (!(isfinite(rho) && rho > 0) || !(isfinite(g) && g > 0) || !(isfinite(ulen) && ulen > 0)) {
-    set_err(err, errlen, "%s: rho, g and ulen must be positive (got %g, %g, %g)", root, rho, g,
+    hd_db_error(err, errlen, "%s: rho, g and ulen must be positive (got %g, %g, %g)", root, rho, g,
             ulen);
     return NULL;
   }
@@ -470,14 +462,14 @@ hd_hydro_db *hd_wamit_read(const char *root, double rho, double g, double ulen, 
 
   for (int k = 0; k < 3; k++) {
     if (snprintf(f[k].path, sizeof f[k].path, "%s%s", root, ext[k]) >= (int)sizeof f[k].path) {
-      set_err(err, errlen, "%s: file root too long", root);
+      hd_db_error(err, errlen, "%s: file root too long", root);
       goto done;
     }
     if (read_file(&f[k], (wamit_kind)k, k == FILE_1, err, errlen) != 0)
       goto done;
   }
   if (build_axes(&f[FILE_1], &f[FILE_3], &ax) != 0) {
-    set_err(err, errlen, "%s: out of memory", root);
+    hd_db_error(err, errlen, "%s: out of memory", root);
     goto done;
   }
   /* .3 records keep j = 0, which max_mode passes over. */
@@ -485,7 +477,7 @@ hd_hydro_db *hd_wamit_read(const char *root, double rho, double g, double ulen, 
   db = hd_hydro_db_alloc(nbody, (int)ax.nper, ax.has_A0, ax.has_Ainf, (int)ax.nperx,
                          (int)ax.nbeta, f[FILE_HST].present);
   if (!db) {
-    set_err(err, errlen, "%s: out of memory", root);
+    hd_db_error(err, errlen, "%s: out of memory", root);
     goto done;
   }
   db->rho = rho;
@@ -504,6 +496,8 @@ hd_hydro_db *hd_wamit_read(const char *root, double rho, double g, double ulen, 
       fill_excitation(db, &f[FILE_3], ax.perx, ax.nperx, ax.beta, ax.nbeta, err, errlen) != 0)
     goto done;
   if (f[FILE_HST].present && fill_hydrostatics(db, &f[FILE_HST], err, errlen) != 0)
+    goto done;
+  if (hd_wamit_read_drift(db, root, err, errlen) != 0)
     goto done;
   ok = 1;
 

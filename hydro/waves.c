@@ -494,7 +494,10 @@ hd_waves *hd_waves_create(const hd_waves_def *def, char *err, size_t errlen) {
     wv_err(err, errlen, "unknown wave kind %d", (int)d->kind);
     return NULL;
   }
-  if (out) out->ramp = d->ramp;
+  if (out) {
+    out->ramp = d->ramp;
+    out->depth = d->depth;
+  }
   return out;
 }
 
@@ -516,4 +519,31 @@ double hd_waves_elevation(const hd_waves *w, double x, double y, double t) {
     sum += w->a[i] * cos(w->w[i] * t - w->k[i] * s + w->phi[i]);
   }
   return r * sum;
+}
+
+void hd_waves_velocity(const hd_waves *w, double x, double y, double z, double t, double u[3]) {
+  u[0] = u[1] = u[2] = 0.0;
+  if (!w || w->n == 0) return;
+  double eta = hd_waves_elevation(w, x, y, t);
+  if (z > eta) return;
+  double r = hd_waves_ramp(w, t);
+  int deep = !(w->depth > 0.0) || !isfinite(w->depth);
+  double h = w->depth;
+  double zs = deep ? z - eta : (z - eta) * h / (h + eta); /* Wheeler: eta maps to 0 */
+  for (int i = 0; i < w->n; i++) {
+    double k = w->k[i], b = w->beta[i];
+    double th = w->w[i] * t - k * (x * cos(b) + y * sin(b)) + w->phi[i];
+    /* cosh(k(z+h))/sinh(kh) and sinh(k(z+h))/sinh(kh); e^{kz} when kh is large. */
+    double ch, sh;
+    if (deep || k * h > 20.0) {
+      ch = sh = exp(k * zs);
+    } else {
+      ch = cosh(k * (zs + h)) / sinh(k * h);
+      sh = sinh(k * (zs + h)) / sinh(k * h);
+    }
+    double uh = r * w->a[i] * w->w[i] * ch * cos(th);
+    u[0] += uh * cos(b);
+    u[1] += uh * sin(b);
+    u[2] += r * w->a[i] * w->w[i] * sh * sin(th);
+  }
 }

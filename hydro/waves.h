@@ -66,6 +66,7 @@ typedef struct hd_waves {
   double *phi;         /* rad, phase */
   double *beta;        /* rad, heading */
   double ramp;         /* s */
+  double depth;        /* m, water depth of the dispersion relation (<= 0 or inf: deep) */
   double dw;           /* rad/s, bin width: (w_max - w_min)/n (the mean width with equal
                           energy), 2 pi/(N dt) for an imported series, 0 for regular */
 } hd_waves;
@@ -81,6 +82,13 @@ void hd_waves_free(hd_waves *w);
 
 /* Elevation (m) at (x, y) (m, inertial) and time t (s), ramp included; 0 for NULL. */
 double hd_waves_elevation(const hd_waves *w, double x, double y, double t);
+/* Water particle velocity (m/s, inertial) at (x, y, z), z <= eta, time t,
+ * ramp included: linear theory with Wheeler stretching (the point's depth
+ * below the instantaneous surface is mapped to the mean depth,
+ * z' = (z - eta) h / (h + eta)), finite or deep water. Above the surface the
+ * velocity is zero. */
+void hd_waves_velocity(const hd_waves *w, double x, double y, double z, double t, double u[3]);
+
 /* The ramp factor at t, in [0, 1]: 0.5 (1 - cos(pi t/ramp)) on [0, ramp], 0
  * before, 1 after; 1 always when ramp = 0 (or w NULL). */
 double hd_waves_ramp(const hd_waves *w, double t);

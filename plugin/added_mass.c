@@ -260,6 +260,12 @@ static void report_shares(const hd_added_mass *am, const hd_sim *s, double *adde
 const double *hd_added_mass_apply(hd_added_mass *am, hd_sim *s, const double *W, double *added) {
   int n = am->n;
   double h = s->m->dt;
+  if (n == 0) {
+    /* Every added-mass body is welded to the world: nothing moves. */
+    memset(added, 0, sizeof(double) * (size_t)s->m->nbody * 6);
+    memset(am->extra, 0, sizeof(double) * (size_t)hd_ode_world_ibody_count(s->ode) * 6);
+    return am->extra;
+  }
   /* The integrator's own velocities (they lead the reported state by half a
    * step after the start-up kick, see sim_step.c). */
   read_velocities(am, s, am->u_old);

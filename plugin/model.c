@@ -131,6 +131,7 @@ void hd_model_free(hd_model *m) {
   free(m->joint);
   for (int h = 0; m->hydro && h < m->nhydro; h++) {
     hd_radiation_free(m->hydro[h].rad);
+    free(m->hydro[h].drag);
     hd_hydro_db_free(m->hydro[h].db);
   }
   hd_waves_free(m->waves);

@@ -382,7 +382,7 @@ static int compile_simulation(const sc *c, const hd_ynode *root, hd_model *m) {
 }
 
 static int compile_environment(const sc *c, const hd_ynode *root, hd_model *m) {
-  static const char *const keys[] = {"rho", "g", "water_depth", NULL};
+  static const char *const keys[] = {"rho", "g", "water_depth", "current", NULL};
   const hd_ynode *e = hd_ynode_get(root, "environment");
   const char *p = "environment";
   int rc;
@@ -390,7 +390,8 @@ static int compile_environment(const sc *c, const hd_ynode *root, hd_model *m) {
   if ((rc = check_map(c, e, p)) || (rc = check_keys(c, e, p, keys)) ||
       (rc = get_number(c, e, p, "rho", 0.0, 1, &m->rho)) ||
       (rc = get_number(c, e, p, "g", 0.0, 0, &m->g)) ||
-      (rc = get_number(c, e, p, "water_depth", 0.0, 1, &m->water_depth)))
+      (rc = get_number(c, e, p, "water_depth", 0.0, 1, &m->water_depth)) ||
+      (rc = get_vec(c, e, p, "current", 2, m->current)))
     return rc;
   return 0;
 }
@@ -410,7 +411,7 @@ static int compile_database(const sc *c, const hd_ynode *h, const char *path, co
                             hd_linear_hydro *out) {
   const hd_ynode *dbn = hd_ynode_get(h, "database");
   static const char *const others[] = {"database_body", "ulen", "radiation", "radiation_tmax",
-                                       "excitation", "hydrostatics", NULL};
+                                       "excitation", "hydrostatics", "mean_drift", NULL};
   char kp[SC_PATH], name[HD_PATH_MAX], file[HD_PATH_MAX + 256], msg[512];
   int rc;
   if (!dbn) {
@@ -426,16 +427,17 @@ static int compile_database(const sc *c, const hd_ynode *h, const char *path, co
   double ulen = 1, body = 0, tmax = 60;
   static const char *const rads[] = {"none", "state-space", "convolution", NULL};
   static const char *const onoff[] = {"none", "database", NULL};
-  int rad = HD_RADIATION_STATE_SPACE, exc = 1, hst = 1;
+  int rad = HD_RADIATION_STATE_SPACE, exc = 1, hst = 1, drift = 1;
   if ((rc = get_number(c, h, path, "ulen", 0.0, 1, &ulen)) ||
       (rc = get_number(c, h, path, "database_body", 0.0, 0, &body)) ||
       (rc = get_number(c, h, path, "radiation_tmax", 0.0, 1, &tmax)) ||
       (rc = get_choice(c, h, path, "radiation", rads, "state-space, convolution or none", &rad)) ||
       (rc = get_choice(c, h, path, "excitation", onoff, "database or none", &exc)) ||
-      (rc = get_choice(c, h, path, "hydrostatics", onoff, "database or none", &hst)))
+      (rc = get_choice(c, h, path, "hydrostatics", onoff, "database or none", &hst)) ||
+      (rc = get_choice(c, h, path, "mean_drift", onoff, "database or none", &drift)))
     return rc;
   scene_relative(c, name, file, sizeof file);
-  out->db = hd_wamit_read(file, m->rho, m->g, ulen, msg, sizeof msg);
+  out->db = hd_hydro_db_load(file, m->rho, m->g, ulen, msg, sizeof msg);
   if (!out->db) return sc_fail(c, dbn, kp, "%s", msg);
   const hd_hydro_db *db = out->db;
   if (body != floor(body) || body >= db->nbody) {
@@ -464,6 +466,7 @@ static int compile_database(const sc *c, const hd_ynode *h, const char *path, co
   out->radiation = (hd_radiation_mode)rad;
   out->radiation_tmax = tmax;
   out->excitation = exc && db->nwx > 0;
+  out->mean_drift = drift && db->has_drift;
   if (rad != HD_RADIATION_NONE) {
     out->rad = hd_radiation_build(db, out->db_body, out->radiation, tmax, m->dt, NULL, msg, sizeof msg);
     if (!out->rad) return sc_fail(c, dbn, kp, "%s: %s", file, msg);
@@ -590,13 +593,43 @@ static int compile_waves(const sc *c, const hd_ynode *root, hd_model *m) {
   return 0;
 }
 
+/* hydro.drag: a list of {point, area, cd} elements. */
+static int compile_drag(const sc *c, const hd_ynode *h, const char *path, hd_linear_hydro *out) {
+  static const char *const keys[] = {"point", "area", "cd", NULL};
+  const hd_ynode *dl = hd_ynode_get(h, "drag");
+  char kp[SC_PATH], ip[SC_PATH];
+  int rc;
+  if (!dl) return 0;
+  sub(kp, path, "drag");
+  if (dl->kind != HD_YNODE_SEQ || dl->n < 1) return sc_fail(c, dl, kp, "expected a list of drag elements");
+  out->drag = calloc((size_t)dl->n, sizeof(hd_drag_def));
+  if (!out->drag) return sc_nomem(c);
+  out->ndrag = dl->n;
+  for (int i = 0; i < dl->n; i++) {
+    const hd_ynode *e = dl->item[i];
+    hd_drag_def *d = &out->drag[i];
+    subi(ip, kp, i);
+    if ((rc = check_map(c, e, ip)) || (rc = check_keys(c, e, ip, keys)) || (rc = require(c, e, ip, "area")) ||
+        (rc = require(c, e, ip, "cd")) || (rc = get_vec(c, e, ip, "point", 3, d->point)) ||
+        (rc = get_vec(c, e, ip, "area", 3, d->area)) || (rc = get_vec(c, e, ip, "cd", 3, d->cd)))
+      return rc;
+    for (int k = 0; k < 3; k++)
+      if (d->area[k] < 0 || d->cd[k] < 0) {
+        char vp[SC_PATH];
+        sub(vp, ip, d->area[k] < 0 ? "area" : "cd");
+        return sc_fail(c, hd_ynode_get(e, d->area[k] < 0 ? "area" : "cd"), vp, "must not be negative");
+      }
+  }
+  return 0;
+}
+
 static int compile_hydro(const sc *c, const hd_ynode *h, const char *path, const hd_model *m,
                          hd_linear_hydro *out) {
   static const char *const keys[] = {"reference_point", "stiffness", "added_mass",
                                      "linear_damping", "quadratic_damping", "constant_force",
                                      "displaced_volume", "database", "database_body", "ulen",
                                      "radiation", "radiation_tmax", "excitation", "hydrostatics",
-                                     NULL};
+                                     "mean_drift", "drag", NULL};
   const hd_ynode *am, *unused;
   char kp[SC_PATH];
   int rc;
@@ -624,7 +657,7 @@ static int compile_hydro(const sc *c, const hd_ynode *h, const char *path, const
   }
   if ((rc = compile_database(c, h, path, m, out))) return rc;
   for (int i = 0; i < 36; i++) out->has_added_mass |= out->A[i] != 0.0;
-  return 0;
+  return compile_drag(c, h, path, out);
 }
 
 static int compile_body(const sc *c, const hd_ynode *b, int i, hd_model *m) {

@@ -8,8 +8,10 @@
 #include <string.h>
 
 #include "bodies/spatial.h"
+#include "hydro/drag.h"
 #include "hydro/excitation.h"
 #include "hydro/linear_hydro.h"
+#include "hydro/mean_drift.h"
 #include "hydro/radiation.h"
 #include "plugin/builtin_forces.h"
 #include "plugin/sim_internal.h"
@@ -149,8 +151,10 @@ hd_sim *hd_sim_create(const hd_model *m, char *err, size_t errlen) {
   s->ctrl_every = 1;
   int rc = module_add(s, &hd_gravity_ops, NULL, 1);
   if (!rc && m->nhydro > 0) rc = module_add(s, &hd_linear_hydro_ops, NULL, 0);
-  int ss = 0, conv = 0, exc = 0;
+  int ss = 0, conv = 0, exc = 0, drag = 0, drift = 0;
   for (int h = 0; h < m->nhydro; h++) {
+    drag |= m->hydro[h].ndrag > 0;
+    drift |= m->hydro[h].mean_drift && m->waves;
     ss |= m->hydro[h].rad && m->hydro[h].radiation == HD_RADIATION_STATE_SPACE;
     conv |= m->hydro[h].rad && m->hydro[h].radiation == HD_RADIATION_CONVOLUTION;
     exc |= m->hydro[h].excitation && m->waves;
@@ -160,6 +164,8 @@ hd_sim *hd_sim_create(const hd_model *m, char *err, size_t errlen) {
   if (!rc && ss) rc = module_add(s, &hd_radiation_ss_ops, NULL, 0);
   if (!rc && conv) rc = module_add(s, &hd_radiation_conv_ops, NULL, 0);
   if (!rc && exc) rc = module_add(s, &hd_excitation_ops, NULL, 0);
+  if (!rc && drag) rc = module_add(s, &hd_drag_ops, NULL, 0);
+  if (!rc && drift) rc = module_add(s, &hd_mean_drift_ops, NULL, 0);
   if (!rc) rc = module_add(s, &hd_command_ops, s->cmd, 1);
   if (rc) {
     set_err(err, errlen, s->errmsg);

@@ -52,6 +52,16 @@ typedef enum hd_joint_type {
   HD_JOINT_SLIDER = 2  /* one translation along axis */
 } hd_joint_type;
 
+/* One viscous drag element: a point on the body where the quadratic drag on
+ * the velocity relative to the water acts, per body axis
+ * F_i = 1/2 rho cd_i area_i |u_i| u_i, u = water velocity (waves + current)
+ * minus the point's velocity, in the body's axes. */
+typedef struct hd_drag_def {
+  double point[3];       /* m, undisplaced frame */
+  double area[3];        /* m^2, projected area normal to body x, y, z */
+  double cd[3];          /* -, drag coefficient per body axis */
+} hd_drag_def;
+
 /* Linear hydrodynamic terms of one body, all about its reference point, in the
  * inertial frame (the linear potential-flow convention of WEC-Sim and OpenFAST
  * HydroDyn's AddF0 / AddCLin / AddBLin / AddBQuad). The engine transfers them
@@ -74,6 +84,10 @@ typedef struct hd_linear_hydro {
   double radiation_tmax;       /* s, length of the impulse response used */
   struct hd_radiation *rad;    /* radiation model built at load (owned) */
   int excitation;              /* 1: wave excitation from the database */
+  int mean_drift;              /* 1: mean drift force from the database (.9/.8) */
+
+  int ndrag;                   /* viscous drag elements (hydro.drag) */
+  hd_drag_def *drag;           /* owned */
 } hd_linear_hydro;
 
 typedef struct hd_body_def {
@@ -130,6 +144,7 @@ typedef struct hd_model {
   double rho;                    /* kg/m^3, water density */
   double g;                      /* m/s^2, gravity along -z */
   double water_depth;            /* m, > 0 */
+  double current[3];             /* m/s, uniform current (inertial; z component 0) */
 
   int nbody;
   hd_body_def *body;

@@ -8,6 +8,8 @@
 #include <stdint.h>
 #include <cmocka.h>
 
+#include "test_cli_util.h"
+
 #include <dirent.h>
 #include <math.h>
 #include <stdio.h>
@@ -21,27 +23,6 @@
 #define UNSTABLE_DT 0.05   /* s, as in tests/scenes/unstable_negative_stiffness.yaml */
 #define UNSTABLE_BODY "box"
 
-typedef struct cli_result {
-  int code;     /* exit status, or -1 if the binary did not exit normally */
-  char *out;    /* captured stdout (NUL-terminated, never NULL) */
-  char *err;    /* captured stderr */
-} cli_result;
-
-static char *slurp(const char *path) {
-  FILE *f = fopen(path, "rb");
-  if (!f)
-    return calloc(1, 1);
-  fseek(f, 0, SEEK_END);
-  long n = ftell(f);
-  fseek(f, 0, SEEK_SET);
-  char *buf = malloc(n > 0 ? (size_t)n + 1 : 1);
-  size_t got = (buf && n > 0) ? fread(buf, 1, (size_t)n, f) : 0;
-  if (buf)
-    buf[got] = '\0';
-  fclose(f);
-  return buf;
-}
-
 static void tmpdir(char *buf, size_t len) {
   snprintf(buf, len, "%s/test_cli_XXXXXX", HD_BUILD_DIR);
   assert_non_null(mkdtemp(buf));
@@ -53,25 +34,6 @@ static void rmtree(const char *dir) {
   char cmd[4200];
   snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
   assert_int_equal(system(cmd), 0);
-}
-
-/* Runs `HD_CLI args` with both streams captured into files in `dir`. */
-static cli_result run_cli(const char *dir, const char *args) {
-  char cmd[8192], out[2048], err[2048];
-  snprintf(out, sizeof out, "%s/stdout.txt", dir);
-  snprintf(err, sizeof err, "%s/stderr.txt", dir);
-  snprintf(cmd, sizeof cmd, "'%s' %s >'%s' 2>'%s'", HD_CLI, args, out, err);
-  int st = system(cmd);
-  cli_result r;
-  r.code = (st != -1 && WIFEXITED(st)) ? WEXITSTATUS(st) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-static void result_free(cli_result *r) {
-  free(r->out);
-  free(r->err);
 }
 
 /* ---- (a) every malformed scene is rejected with the promised message ---- */

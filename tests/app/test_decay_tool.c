@@ -9,6 +9,8 @@
 #include <stdint.h>
 #include <cmocka.h>
 
+#include "test_cli_util.h"
+
 #include "app/decay.h"
 
 #include <hydrode/hd_error.h>
@@ -199,44 +201,6 @@ static void test_bad_input(void **state) {
 
 /* ---- (c) and (d): the CLI ---- */
 
-typedef struct cli_result {
-  int code;  /* exit status, -1 if the binary did not exit normally */
-  char *out; /* captured stdout, never NULL */
-  char *err; /* captured stderr, never NULL */
-} cli_result;
-
-static char *slurp(const char *path) {
-  FILE *f = fopen(path, "rb");
-  if (!f)
-    return calloc(1, 1);
-  fseek(f, 0, SEEK_END);
-  long n = ftell(f);
-  fseek(f, 0, SEEK_SET);
-  char *buf = malloc(n > 0 ? (size_t)n + 1 : 1);
-  size_t got = (buf && n > 0) ? fread(buf, 1, (size_t)n, f) : 0;
-  if (buf)
-    buf[got] = '\0';
-  fclose(f);
-  return buf;
-}
-
-static cli_result run_cli(const char *dir, const char *args) {
-  char cmd[8192], out[2048], err[2048];
-  snprintf(out, sizeof out, "%s/stdout.txt", dir);
-  snprintf(err, sizeof err, "%s/stderr.txt", dir);
-  snprintf(cmd, sizeof cmd, "'%s' decay %s >'%s' 2>'%s'", HD_CLI, args, out, err);
-  int st = system(cmd);
-  cli_result r;
-  r.code = (st != -1 && WIFEXITED(st)) ? WEXITSTATUS(st) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-static void result_free(cli_result *r) {
-  free(r->out);
-  free(r->err);
-}
 
 typedef struct scratch {
   char dir[1024];
@@ -366,11 +330,18 @@ static int json_get(const json_obj *o, const char *key, double *v) {
   return 0;
 }
 
+/* `hydrode decay ARGS`. */
+static cli_result run_cli_decay(const char *dir, const char *args) {
+  char full[8300];
+  snprintf(full, sizeof full, "decay %s", args);
+  return run_cli(dir, full);
+}
+
 static void check_cli_json(const char *dir, const char *file, const synth *s, const char *extra,
                            int want_ceq, double k, double m) {
   char args[4096];
   snprintf(args, sizeof args, "'%s' --channel ptfmpitch --json %s", file, extra);
-  cli_result r = run_cli(dir, args);
+  cli_result r = run_cli_decay(dir, args);
   if (r.code != 0)
     fprintf(stderr, "hydrode decay %s -> %d\n%s", args, r.code, r.err);
   assert_int_equal(r.code, 0);
@@ -411,7 +382,7 @@ static void test_cli_formats(void **state) {
     /* the human table names the channel, its unit and the numbers */
     char args[1400];
     snprintf(args, sizeof args, "'%s' --channel PTFMPITCH --start 10 --k 1 --m 1", path);
-    cli_result r = run_cli(sc->dir, args);
+    cli_result r = run_cli_decay(sc->dir, args);
     assert_int_equal(r.code, 0);
     assert_non_null(strstr(r.out, "PtfmPitch (deg)")); /* as the file spells it */
     assert_non_null(strstr(r.out, "natural period"));
@@ -422,7 +393,7 @@ static void test_cli_formats(void **state) {
 
     /* without --start the kick is analysed too and the period is wrong */
     snprintf(args, sizeof args, "'%s' --channel PtfmPitch --json", path);
-    r = run_cli(sc->dir, args);
+    r = run_cli_decay(sc->dir, args);
     assert_int_equal(r.code, 0);
     json_obj o = json_parse(r.out);
     double T = 0;
@@ -433,7 +404,7 @@ static void test_cli_formats(void **state) {
 }
 
 static void expect_error(const char *dir, const char *args, const char *file, const char *what) {
-  cli_result r = run_cli(dir, args);
+  cli_result r = run_cli_decay(dir, args);
   if (r.code != 1 || !strstr(r.err, file) || !strstr(r.err, what))
     fprintf(stderr, "hydrode decay %s -> %d\nstdout: %s\nstderr: %s", args, r.code, r.out, r.err);
   assert_int_equal(r.code, 1);

@@ -14,6 +14,10 @@
 #include <stdint.h>
 #include <cmocka.h>
 
+#ifdef HD_CLI
+#include "test_cli_util.h"
+#endif
+
 #include "hydro/hydro_db.h"
 
 #include <math.h>
@@ -439,31 +443,14 @@ static void test_bad_arguments(void **state) {
 /* ---- (d) hydrode hydro-info on the barge --------------------------------- */
 
 #ifdef HD_CLI
-static char *slurp(const char *path) {
-  FILE *f = fopen(path, "rb");
-  if (!f)
-    return calloc(1, 1);
-  fseek(f, 0, SEEK_END);
-  long n = ftell(f);
-  fseek(f, 0, SEEK_SET);
-  char *buf = malloc(n > 0 ? (size_t)n + 1 : 1);
-  size_t got = (buf && n > 0) ? fread(buf, 1, (size_t)n, f) : 0;
-  if (buf)
-    buf[got] = '\0';
-  fclose(f);
-  return buf;
-}
-
-/* Runs the CLI with args; returns the exit code, *out and *err the streams. */
-static int run_cli(const char *dir, const char *args, char **out, char **err) {
-  char cmd[16384], o[4200], e[4200];
-  snprintf(o, sizeof o, "%s/out.txt", dir);
-  snprintf(e, sizeof e, "%s/err.txt", dir);
-  snprintf(cmd, sizeof cmd, "'%s' hydro-info %s >'%s' 2>'%s'", HD_CLI, args, o, e);
-  int st = system(cmd);
-  *out = slurp(o);
-  *err = slurp(e);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+/* `hydrode hydro-info ARGS`: the exit code, *out and *err the streams. */
+static int run_info(const char *dir, const char *args, char **out, char **err) {
+  char full[8300];
+  snprintf(full, sizeof full, "hydro-info %s", args);
+  cli_result r = run_cli(dir, full);
+  *out = r.out;
+  *err = r.err;
+  return r.code;
 }
 #endif
 
@@ -476,7 +463,7 @@ static void test_cli_hydro_info(void **state) {
     skip();
   char dir[4096], *out, *err;
   scratch_dir(dir, sizeof dir);
-  int code = run_cli(dir, "'" BARGE "'", &out, &err);
+  int code = run_info(dir, "'" BARGE "'", &out, &err);
   printf("%s", out);
   assert_int_equal(code, 0);
   assert_non_null(strstr(out, "bodies: 1, DOFs: 6"));
@@ -486,7 +473,7 @@ static void test_cli_hydro_info(void **state) {
   free(out);
   free(err);
 
-  code = run_cli(dir, "'" BARGE "' --json --rho=1000", &out, &err);
+  code = run_info(dir, "'" BARGE "' --json --rho=1000", &out, &err);
   assert_int_equal(code, 0);
   assert_non_null(strstr(out, "\"nw\": 100"));
   assert_non_null(strstr(out, "\"rho\": 1000"));
@@ -495,7 +482,7 @@ static void test_cli_hydro_info(void **state) {
   free(err);
 
   /* The radiation fit report: every pair listed with its order and errors. */
-  code = run_cli(dir, "'" BARGE "' --radiation", &out, &err);
+  code = run_info(dir, "'" BARGE "' --radiation", &out, &err);
   assert_int_equal(code, 0);
   assert_non_null(strstr(out, "radiation state space"));
   assert_non_null(strstr(out, "heave-heave"));
@@ -503,7 +490,7 @@ static void test_cli_hydro_info(void **state) {
   free(out);
   free(err);
 
-  code = run_cli(dir, "'/nonexistent/barge'", &out, &err);
+  code = run_info(dir, "'/nonexistent/barge'", &out, &err);
   assert_int_equal(code, 1);
   assert_non_null(strstr(err, "/nonexistent/barge.1"));
   free(out);

@@ -1,0 +1,263 @@
+/* `hydrode rao SCENE`: response amplitude operators of the scene's platform
+ * (the first body whose hydro block has a database), surge..yaw, per wave
+ * period: from the frequency-domain model (hydro/frequency_domain.h) with
+ * --frequency-domain, otherwise from one time-domain run per period in a
+ * regular wave (app/rao.h). */
+#define _POSIX_C_SOURCE 200809L
+
+#include <hydrode/hydrode.h>
+
+#include "app/cli.h"
+#include "app/progress.h"
+#include "app/rao.h"
+#include "hydro/frequency_domain.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+#define MAX_PERIODS 10000
+
+static const char *const dof_name[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+static const char *const dof_unit[6] = {"m/m", "m/m", "m/m", "deg/m", "deg/m", "deg/m"};
+
+static void rao_usage(FILE *f) {
+  fprintf(f, "usage: hydrode rao SCENE [--frequency-domain] [--periods LIST] [--heading DEG]\n"
+             "                  [--json] [-o FILE.csv] [--set KEY=VALUE] [-q]\n"
+             "  LIST is START:STEP:END or a comma list of periods in s (default 5:1:35)\n");
+}
+
+static int bad(const char *what, const char *arg) {
+  fprintf(stderr, "hydrode: rao: %s '%s'\n", what, arg);
+  rao_usage(stderr);
+  return APP_EXIT_INPUT;
+}
+
+static int parse_num(const char *s, double *v) {
+  char *end;
+  errno = 0;
+  *v = strtod(s, &end);
+  return end != s && *end == '\0' && errno != ERANGE && isfinite(*v);
+}
+
+/* "start:step:end" (end included within step/1000) or "a,b,c". Returns the
+ * count, or -1 on a malformed list. */
+static int parse_periods(const char *text, double *out, int cap) {
+  char buf[4096];
+  if (strlen(text) >= sizeof buf) return -1;
+  strcpy(buf, text);
+  if (strchr(buf, ':')) {
+    char *a = buf, *b = strchr(a, ':'), *c;
+    *b++ = '\0';
+    if (!(c = strchr(b, ':'))) return -1;
+    *c++ = '\0';
+    double t0, dt, t1;
+    if (!parse_num(a, &t0) || !parse_num(b, &dt) || !parse_num(c, &t1) || !(t0 > 0) || !(dt > 0) || t1 < t0)
+      return -1;
+    int n = (int)floor((t1 - t0) / dt + 1e-3) + 1;
+    if (n > cap) return -1;
+    for (int k = 0; k < n; k++) out[k] = t0 + k * dt;
+    return n;
+  }
+  int n = 0;
+  for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
+    double v;
+    if (n == cap || !parse_num(tok, &v) || !(v > 0)) return -1;
+    out[n++] = v;
+  }
+  return n > 0 ? n : -1;
+}
+
+typedef struct bar_user {
+  app_progress *bar;
+  double t0; /* s, simulated time of the runs before this one */
+} bar_user;
+
+static void on_progress(void *u, double t) {
+  bar_user *b = u;
+  app_progress_update(b->bar, b->t0 + t);
+}
+
+static void print_table(const char *scene, const char *body, const char *method, double heading,
+                        const double *T, const double (*amp)[6], const double (*ph)[6], int n) {
+  printf("# %s: RAOs of body '%s' (%s), heading %g deg; amplitude per unit wave amplitude, phase "
+         "of the response relative to the wave elevation at the origin (deg, e^{i w t})\n",
+         scene, body, method, heading);
+  printf("%8s", "T(s)");
+  for (int d = 0; d < 6; d++) printf("  %10s(%-5s) %7s", dof_name[d], dof_unit[d], "ph(deg)");
+  printf("\n");
+  for (int k = 0; k < n; k++) {
+    printf("%8.3f", T[k]);
+    for (int d = 0; d < 6; d++) printf("  %17.6g %7.1f", amp[k][d], ph[k][d]);
+    printf("\n");
+  }
+}
+
+static void print_json(const char *scene, const char *body, const char *method, double heading,
+                       const double *T, const double (*amp)[6], const double (*ph)[6], int n) {
+  printf("{\"scene\": \"%s\", \"body\": \"%s\", \"method\": \"%s\", \"heading_deg\": %.17g,\n"
+         " \"units\": {\"period\": \"s\", \"translation\": \"m/m\", \"rotation\": \"deg/m\", "
+         "\"phase\": \"deg\"},\n \"rao\": [",
+         scene, body, method, heading);
+  for (int k = 0; k < n; k++) {
+    printf("%s\n  {\"period\": %.17g", k ? "," : "", T[k]);
+    for (int d = 0; d < 6; d++)
+      printf(", \"%s\": {\"amplitude\": %.10g, \"phase\": %.10g}", dof_name[d], amp[k][d], ph[k][d]);
+    printf("}");
+  }
+  printf("\n]}\n");
+}
+
+static int write_csv(const char *file, const double *T, const double (*amp)[6], const double (*ph)[6],
+                     int n) {
+  FILE *f = fopen(file, "w");
+  if (!f) {
+    fprintf(stderr, "hydrode: %s: cannot write: %s\n", file, strerror(errno));
+    return APP_EXIT_INPUT;
+  }
+  fprintf(f, "period [s]");
+  for (int d = 0; d < 6; d++) fprintf(f, ",%s_amplitude [%s],%s_phase [deg]", dof_name[d], dof_unit[d], dof_name[d]);
+  fprintf(f, "\n");
+  for (int k = 0; k < n; k++) {
+    fprintf(f, "%.10g", T[k]);
+    for (int d = 0; d < 6; d++) fprintf(f, ",%.10g,%.10g", amp[k][d], ph[k][d]);
+    fprintf(f, "\n");
+  }
+  if (fclose(f) != 0) {
+    fprintf(stderr, "hydrode: %s: write failed\n", file);
+    return APP_EXIT_INPUT;
+  }
+  return APP_EXIT_OK;
+}
+
+int app_cmd_rao(int argc, char **argv) {
+  const char *scene = NULL, *periods = "5:1:35", *csv = NULL;
+  int fd = 0, json = 0, quiet = 0, nset = 0;
+  double heading = 0;
+  const char **sets = malloc(sizeof *sets * (size_t)(argc > 0 ? argc : 1));
+  if (!sets) return APP_EXIT_INPUT;
+  int code = APP_EXIT_OK;
+  for (int i = 1; i < argc && code == APP_EXIT_OK; i++) {
+    const char *a = argv[i];
+    const char *v = NULL;
+    if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
+      rao_usage(stdout);
+      free(sets);
+      return APP_EXIT_OK;
+    } else if (strcmp(a, "--frequency-domain") == 0) {
+      fd = 1;
+    } else if (strcmp(a, "--json") == 0) {
+      json = 1;
+    } else if (strcmp(a, "-q") == 0 || strcmp(a, "--quiet") == 0) {
+      quiet = 1;
+    } else if (strcmp(a, "--periods") == 0 || strcmp(a, "--heading") == 0 || strcmp(a, "-o") == 0 ||
+               strcmp(a, "--output") == 0 || strcmp(a, "--set") == 0) {
+      if (i + 1 >= argc) {
+        code = bad("option needs a value:", a);
+        break;
+      }
+      v = argv[++i];
+      if (strcmp(a, "--periods") == 0) periods = v;
+      else if (strcmp(a, "--heading") == 0) {
+        if (!parse_num(v, &heading)) code = bad("--heading needs degrees, got", v);
+      } else if (strcmp(a, "--set") == 0) {
+        if (!strchr(v, '=')) code = bad("--set needs KEY=VALUE, got", v);
+        else sets[nset++] = v;
+      } else csv = v;
+    } else if (a[0] == '-' && a[1] != '\0') {
+      code = bad("unknown option", a);
+    } else if (!scene) {
+      scene = a;
+    } else {
+      code = bad("unexpected argument", a);
+    }
+  }
+  double *T = malloc(sizeof(double) * MAX_PERIODS);
+  double (*amp)[6] = malloc(sizeof *amp * MAX_PERIODS), (*ph)[6] = malloc(sizeof *ph * MAX_PERIODS);
+  int n = 0;
+  if (code == APP_EXIT_OK && (!T || !amp || !ph)) code = APP_EXIT_INPUT;
+  if (code == APP_EXIT_OK && !scene) {
+    fprintf(stderr, "hydrode: rao: missing SCENE\n");
+    rao_usage(stderr);
+    code = APP_EXIT_INPUT;
+  }
+  if (code == APP_EXIT_OK && (n = parse_periods(periods, T, MAX_PERIODS)) < 0)
+    code = bad("--periods needs START:STEP:END or a comma list of positive periods, got", periods);
+
+  char err[2048] = "", body[HD_NAME_MAX] = "";
+  if (code == APP_EXIT_OK && fd) {
+    hd_model *m = hd_model_load(scene, sets, nset, err, sizeof err);
+    if (!m) {
+      app_report(scene, err);
+      code = APP_EXIT_INPUT;
+    } else {
+      int h = -1;
+      for (int k = 0; k < m->nhydro && h < 0; k++)
+        if (m->hydro[k].db) h = k;
+      if (h < 0) {
+        app_report(scene, "no body has a hydro database");
+        code = APP_EXIT_INPUT;
+      } else {
+        snprintf(body, sizeof body, "%s", m->body[m->hydro_body[h]].name);
+        for (int k = 0; k < n && code == APP_EXIT_OK; k++) {
+          double complex X[6];
+          int rc = hd_fd_rao(m, h, 2 * M_PI / T[k], heading * M_PI / 180, X);
+          if (rc) {
+            char msg[256];
+            snprintf(msg, sizeof msg, "frequency-domain RAO at T = %g s: %s", T[k], hd_error_string(rc));
+            app_report(scene, msg);
+            code = rc == HD_ENUMERIC ? APP_EXIT_NUMERIC : APP_EXIT_INPUT;
+          }
+          for (int d = 0; d < 6; d++) {
+            amp[k][d] = cabs(X[d]) * (d >= 3 ? 180 / M_PI : 1);
+            ph[k][d] = cabs(X[d]) > 0 ? carg(X[d]) * 180 / M_PI : 0.0; /* no -0 -> 180 */
+          }
+        }
+      }
+      hd_model_free(m);
+    }
+  } else if (code == APP_EXIT_OK) {
+    app_rao_opts o = app_rao_default();
+    o.heading = heading;
+    double total = 0;
+    for (int k = 0; k < n; k++) total += (o.ramp_periods + o.settle_periods + o.fit_periods) * T[k];
+    app_progress bar;
+    app_progress_begin(&bar, !quiet && isatty(STDERR_FILENO), total);
+    bar_user bu = {&bar, 0};
+    for (int k = 0; k < n && code == APP_EXIT_OK; k++) {
+      app_rao_point p;
+      int rc = app_rao_time_domain(scene, sets, nset, T[k], &o, on_progress, &bu, &p, err, sizeof err);
+      if (rc) {
+        app_progress_end(&bar);
+        app_report(scene, err);
+        code = rc == HD_ENUMERIC ? APP_EXIT_NUMERIC : APP_EXIT_INPUT;
+        break;
+      }
+      bu.t0 += (o.ramp_periods + o.settle_periods + o.fit_periods) * T[k];
+      snprintf(body, sizeof body, "%s", p.body_name);
+      for (int d = 0; d < 6; d++) {
+        amp[k][d] = p.amp[d] * (d >= 3 ? 180 / M_PI : 1);
+        ph[k][d] = p.amp[d] > 0 ? p.phase[d] * 180 / M_PI : 0.0;
+      }
+    }
+    app_progress_end(&bar);
+  }
+  if (code == APP_EXIT_OK) {
+    const char *method = fd ? "frequency domain" : "time domain, regular waves";
+    if (json) print_json(scene, body, method, heading, T, (const double (*)[6])amp, (const double (*)[6])ph, n);
+    else print_table(scene, body, method, heading, T, (const double (*)[6])amp, (const double (*)[6])ph, n);
+    if (csv) code = write_csv(csv, T, (const double (*)[6])amp, (const double (*)[6])ph, n);
+  }
+  free(T);
+  free(amp);
+  free(ph);
+  free(sets);
+  return code;
+}

@@ -1,0 +1,70 @@
+/* hydrode CLI — response amplitude operators from the time domain: run a
+ * scene in one regular wave and fit the steady response.
+ *
+ * Library-level (through the public API plus the wave field), no output
+ * files; `hydrode rao` (app/cmd_rao.c) and the tests call it.
+ *
+ * Method, for one wave period T (w = 2 pi / T):
+ *  1. The scene is loaded with its own overrides followed by
+ *       waves.type=regular, waves.height=H, waves.period=T,
+ *       waves.heading=DEG, waves.ramp=R T
+ *     (and simulation.dt when asked) and run from its initial state, which
+ *     should be at rest in equilibrium, for (R + S + N) T.
+ *  2. Over the last N periods, each DOF of the platform's reference point
+ *     (the first hydro entry with a database: displacement of its reference
+ *     point, roll/pitch/yaw of its body) and the incident elevation at the
+ *     origin are fitted by least squares with c0 + c1 t + a cos(w t) +
+ *     b sin(w t); the linear trend takes the drift of a DOF without
+ *     restoring (surge and sway of an unmoored body).
+ *  3. RAO_i = R_i / R_eta and phase_i = phi_i - phi_eta, with
+ *     y = R cos(w t + phi): WAMIT's e^{i w t} convention, so the phase is
+ *     comparable with hydro/frequency_domain.h's X. */
+#ifndef HYDRODE_APP_RAO_H
+#define HYDRODE_APP_RAO_H
+
+#include <stddef.h>
+
+typedef struct app_rao_opts {
+  double height;          /* m, regular wave height H (amplitude H/2); default 2 */
+  double heading;         /* deg, wave heading; default 0 */
+  double ramp_periods;    /* R, cosine ramp length in periods; default 3 */
+  double settle_periods;  /* S, periods after the ramp before the fit; default 12 */
+  int fit_periods;        /* N, periods fitted; default 8 */
+  double dt;              /* s, time step override; 0 = the scene's */
+} app_rao_opts;
+
+typedef struct app_rao_point {
+  double period;          /* s */
+  double wave_amp;        /* m, fitted incident amplitude at the origin */
+  double amp[6];          /* RAO: m/m (surge, sway, heave), rad/m (roll, pitch, yaw) */
+  double phase[6];        /* rad, response minus wave phase, in (-pi, pi] */
+  double mean[6];         /* m, rad: fitted mean over the window */
+  double drift[6];        /* m/s, rad/s: fitted linear trend */
+  double residual[6];     /* RMS of the fit residual over the fitted amplitude, - */
+  int body;               /* platform body index */
+  char body_name[64];     /* its name */
+  int hydro;              /* its hydro entry */
+} app_rao_point;
+
+/* Defaults as listed above. */
+app_rao_opts app_rao_default(void);
+
+/* Called with the simulated time after every step (may be NULL). */
+typedef void (*app_rao_progress_fn)(void *user, double t);
+
+/* RAO at one period T (s, > 0) of the scene at `scene` with `nset` extra
+ * overrides `sets` (may be NULL when nset is 0). `o` may be NULL for the
+ * defaults. Returns 0 and fills *out; HD_EINVAL (bad arguments, no hydro
+ * entry with a database), HD_ESCENE (the scene with the overrides does not
+ * load), HD_ENUMERIC (the run failed), HD_ENOMEM; message in err. */
+int app_rao_time_domain(const char *scene, const char *const *sets, int nset, double period,
+                        const app_rao_opts *o, app_rao_progress_fn progress, void *user,
+                        app_rao_point *out, char *err, size_t errlen);
+
+/* Least-squares fit of y[n] at t[n] (s) by c0 + c1 (t - tm) + R cos(w t + phi),
+ * tm the mean time; the trend is left out when trend is 0. Any output may be
+ * NULL. Returns 0, or HD_EINVAL for n < 5, w <= 0 or a singular fit. */
+int app_fit_sinusoid(const double *t, const double *y, int n, double w, int trend, double *R,
+                     double *phi, double *mean, double *slope, double *rms_residual);
+
+#endif
