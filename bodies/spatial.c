@@ -133,36 +133,41 @@ double hd_quat_angle_between(const double a[4], const double b[4]) {
   return 2.0 * acos(d);
 }
 
-void hd_mat6_transfer(const double M[36], const double d[3], double out[36]) {
-  /* T = [I, -S; 0, I] with S = [d]x. Form T^T M T blockwise:
-   * M = [M11 M12; M21 M22] ->
-   * out11 = M11
-   * out12 = -M11 S + M12
-   * out21 = S M11 + M21            (T^T = [I 0; S I], since -S^T = S)
-   * out22 = S(-M11 S + M12) + (-M21 S + M22) */
-  double S[9] = {0, -d[2], d[1], d[2], 0, -d[0], -d[1], d[0], 0};
+void hd_mat6_transfer2(const double M[36], const double d1[3], const double d2[3], double out[36]) {
+  /* T = [I, -S; 0, I] with S = [d]x, so T^T = [I, 0; S, I]. With X = M T2:
+   * X11 = M11, X12 = -M11 S2 + M12, X21 = M21, X22 = -M21 S2 + M22, and
+   * out = T1^T X = [X11, X12; S1 X11 + X21, S1 X12 + X22]. */
+  double S1[9] = {0, -d1[2], d1[1], d1[2], 0, -d1[0], -d1[1], d1[0], 0};
+  double S2[9] = {0, -d2[2], d2[1], d2[2], 0, -d2[0], -d2[1], d2[0], 0};
   double B[4][9];
   for (int bi = 0; bi < 2; bi++)
     for (int bj = 0; bj < 2; bj++)
       for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) B[2 * bi + bj][3 * i + j] = M[6 * (3 * bi + i) + 3 * bj + j];
-  double M11S[9], M21S[9], SM11[9], X12[9], SX12[9];
-  hd_mat3_mul(B[0], S, M11S);
-  hd_mat3_mul(B[2], S, M21S);
-  hd_mat3_mul(S, B[0], SM11);
-  for (int k = 0; k < 9; k++) X12[k] = -M11S[k] + B[1][k];
-  hd_mat3_mul(S, X12, SX12);
+  double M11S[9], M21S[9], X12[9], X22[9], S1X11[9], S1X12[9];
+  hd_mat3_mul(B[0], S2, M11S);
+  hd_mat3_mul(B[2], S2, M21S);
+  for (int k = 0; k < 9; k++) {
+    X12[k] = -M11S[k] + B[1][k];
+    X22[k] = -M21S[k] + B[3][k];
+  }
+  hd_mat3_mul(S1, B[0], S1X11);
+  hd_mat3_mul(S1, X12, S1X12);
   double O[4][9];
   for (int k = 0; k < 9; k++) {
     O[0][k] = B[0][k];
     O[1][k] = X12[k];
-    O[2][k] = SM11[k] + B[2][k];
-    O[3][k] = SX12[k] - M21S[k] + B[3][k];
+    O[2][k] = S1X11[k] + B[2][k];
+    O[3][k] = S1X12[k] + X22[k];
   }
   for (int bi = 0; bi < 2; bi++)
     for (int bj = 0; bj < 2; bj++)
       for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) out[6 * (3 * bi + i) + 3 * bj + j] = O[2 * bi + bj][3 * i + j];
+}
+
+void hd_mat6_transfer(const double M[36], const double d[3], double out[36]) {
+  hd_mat6_transfer2(M, d, d, out);
 }
 
 void hd_wrench_transfer(const double w[6], const double d[3], double out[6]) {

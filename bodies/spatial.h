@@ -32,6 +32,9 @@ double hd_quat_angle_between(const double a[4], const double b[4]);
  * world axes: M_to = T^T M_ref T with T = [I, -[d]x; 0, I], d = ref - to.
  * This is how a rigid body's velocity at `to` maps to velocity at `ref`. */
 void hd_mat6_transfer(const double M_ref[36], const double d[3], double out[36]);
+/* Two-point transfer: out = T(d1)^T M T(d2), for a coupling matrix whose rows
+ * act at one point (d1 = its ref - to1) and columns move another (d2). */
+void hd_mat6_transfer2(const double M[36], const double d1[3], const double d2[3], double out[36]);
 /* Wrench (F, M about ref) -> the same wrench with the moment about `to`, d = ref - to. */
 void hd_wrench_transfer(const double w_ref[6], const double d[3], double out[6]);
 

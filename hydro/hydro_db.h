@@ -25,6 +25,8 @@ typedef struct hd_hydro_db {
   double *A;          /* added mass [nw][ndof][ndof]: kg, kg m, kg m^2 */
   double *B;          /* radiation damping [nw][ndof][ndof]: N s/m, N s, N m s */
   int has_A0, has_Ainf;
+  int ainf_estimated; /* 1: Ainf was not in the files; the scene loader filled it by
+                         Ogilvie's relation (hd_irf_ainf_ogilvie) */
   double *A0;         /* added mass at w = 0 [ndof][ndof] (NULL if absent) */
   double *Ainf;       /* added mass at w = infinity [ndof][ndof] (NULL if absent) */
 

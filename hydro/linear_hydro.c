@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "bodies/spatial.h"
+#include "hydro/hydro_db.h"
 
 static void ref_point_world(const hd_linear_hydro *h, const hd_body_state *s, double p[3]) {
   hd_body_state_point(s, h->ref, p);
@@ -64,3 +65,32 @@ const hd_force_ops hd_linear_hydro_ops = {
     .description = "linear hydrodynamic (restoring, damping, constant)",
     .compute = compute,
 };
+
+int hd_linear_hydro_added_mass_pair(const hd_model *m, int h1, int h2, const hd_body_state *s1,
+                                    const hd_body_state *s2, const double at1[3], const double at2[3],
+                                    double A12[36], double bias[6]) {
+  const hd_linear_hydro *a = &m->hydro[h1], *b = &m->hydro[h2];
+  if (h1 == h2 || !a->db || a->db != b->db || !a->db->Ainf) return 0;
+  const hd_hydro_db *db = a->db;
+  int n = db->ndof, oa = 6 * a->db_body, ob = 6 * b->db_body;
+  double M[36], p1[3], p2[3], d1[3], d2[3];
+  for (int i = 0; i < 6; i++)
+    for (int j = 0; j < 6; j++)
+      M[6 * i + j] = 0.5 * (db->Ainf[(size_t)(oa + i) * n + ob + j] + db->Ainf[(size_t)(ob + j) * n + oa + i]);
+  ref_point_world(a, s1, p1);
+  ref_point_world(b, s2, p2);
+  for (int k = 0; k < 3; k++) {
+    d1[k] = p1[k] - at1[k];
+    d2[k] = p2[k] - at2[k];
+  }
+  hd_mat6_transfer2(M, d1, d2, A12);
+  double wd[3], c[3], Mc[6];
+  hd_cross(s2->omega, d2, wd);
+  hd_cross(s2->omega, wd, c);
+  for (int i = 0; i < 6; i++) {
+    Mc[i] = 0;
+    for (int j = 0; j < 3; j++) Mc[i] -= M[6 * i + j] * c[j];
+  }
+  hd_wrench_transfer(Mc, d1, bias);
+  return 1;
+}

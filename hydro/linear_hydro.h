@@ -25,4 +25,15 @@ void hd_linear_hydro_displacement(const hd_model *m, int h, const hd_body_state 
 void hd_linear_hydro_added_mass(const hd_model *m, int h, const hd_body_state *s,
                                 const double at[3], double A_at[36], double bias[6]);
 
+/* Cross-body added mass between hydro entries h1 (the force) and h2 (the
+ * motion) that share a database: the symmetric part of the database's A_inf
+ * block (body of h1, body of h2), transferred as T1^T A12 T2 to the points
+ * at1 (moving with h1's body) and at2 (with h2's body), and the velocity-
+ * dependent part -T1^T A12 c2 (force, moment about at1). Returns 1 when the
+ * entries are coupled, 0 (outputs untouched) when they share no database or
+ * are the same entry. */
+int hd_linear_hydro_added_mass_pair(const hd_model *m, int h1, int h2, const hd_body_state *s1,
+                                    const hd_body_state *s2, const double at1[3], const double at2[3],
+                                    double A12[36], double bias[6]);
+
 #endif

@@ -20,16 +20,16 @@ void hd_radiation_free(hd_radiation *r) {
   free(r);
 }
 
-/* K_ij(t) of the body's 6x6 block at t. */
-static double irf(const hd_hydro_db *db, int body, int i, int j, double t) {
-  int n = db->ndof, di = 6 * body + i, dj = 6 * body + j;
+/* K(t) of force DOF i of `body` and velocity DOF j of body `jb`. */
+static double irf(const hd_hydro_db *db, int body, int i, int jb, int j, double t) {
+  int n = db->ndof, di = 6 * body + i, dj = 6 * jb + j;
   return hd_irf_value(db->w, db->B + (size_t)di * n + dj, db->nw, n * n, t);
 }
 
 static int build_state_space(hd_radiation *r, const hd_hydro_db *db, int body, char *err, size_t errlen) {
   int nt = (int)lround(r->opts.tmax / r->opts.dt) + 1, n = db->ndof;
-  double *K = malloc(sizeof(double) * (size_t)nt * 36);
-  r->pair = calloc(36, sizeof(hd_ss_pair));
+  double *K = malloc(sizeof(double) * (size_t)nt);
+  r->pair = calloc((size_t)36 * db->nbody, sizeof(hd_ss_pair));
   if (!K || !r->pair) {
     free(K);
     snprintf(err, errlen, "out of memory (radiation fit)");
@@ -37,32 +37,32 @@ static int build_state_space(hd_radiation *r, const hd_hydro_db *db, int body, c
   }
   double kdiag = 0;
   for (int i = 0; i < 6; i++)
-    for (int j = 0; j < 6; j++)
-      for (int k = 0; k < nt; k++) {
-        double v = irf(db, body, i, j, k * r->opts.dt);
-        K[(size_t)k * 36 + 6 * i + j] = v;
-        if (i == j) kdiag = fmax(kdiag, fabs(v));
-      }
+    for (int k = 0; k < nt; k++) kdiag = fmax(kdiag, fabs(irf(db, body, i, body, i, k * r->opts.dt)));
   int rc = HD_OK;
-  for (int i = 0; i < 6 && !rc; i++)
-    for (int j = 0; j < 6 && !rc; j++) {
-      double kmax = 0;
-      for (int k = 0; k < nt; k++) kmax = fmax(kmax, fabs(K[(size_t)k * 36 + 6 * i + j]));
-      if (kmax <= 1e-4 * kdiag) continue;
-      hd_ss_pair *p = &r->pair[r->npair];
-      int di = 6 * body + i, dj = 6 * body + j;
-      char msg[200];
-      rc = hd_ss_fit(K + 6 * i + j, 36, nt, db->w, db->B + (size_t)di * n + dj, n * n, db->nw, &r->opts, p,
-                     msg, sizeof msg);
-      if (rc) {
-        snprintf(err, errlen, "radiation fit of %s-%s failed: %s", dof_name[i], dof_name[j], msg);
-        break;
+  for (int jb = 0; jb < db->nbody && !rc; jb++)
+    for (int i = 0; i < 6 && !rc; i++)
+      for (int j = 0; j < 6 && !rc; j++) {
+        double kmax = 0;
+        for (int k = 0; k < nt; k++) {
+          K[k] = irf(db, body, i, jb, j, k * r->opts.dt);
+          kmax = fmax(kmax, fabs(K[k]));
+        }
+        if (kmax <= 1e-4 * kdiag) continue;
+        hd_ss_pair *p = &r->pair[r->npair];
+        int di = 6 * body + i, dj = 6 * jb + j;
+        char msg[200];
+        rc = hd_ss_fit(K, 1, nt, db->w, db->B + (size_t)di * n + dj, n * n, db->nw, &r->opts, p, msg, sizeof msg);
+        if (rc) {
+          snprintf(err, errlen, "radiation fit of %s-%s (body %d) failed: %s", dof_name[i], dof_name[j], jb + 1,
+                   msg);
+          break;
+        }
+        p->i = i;
+        p->j = j;
+        p->jb = jb;
+        r->nstate += p->order;
+        r->npair++;
       }
-      p->i = i;
-      p->j = j;
-      r->nstate += p->order;
-      r->npair++;
-    }
   free(K);
   return rc;
 }
@@ -71,8 +71,12 @@ hd_radiation *hd_radiation_build(const hd_hydro_db *db, int body, hd_radiation_m
                                  double tmax, double dt_sim, const hd_ss_opts *opts, char *err,
                                  size_t errlen) {
   hd_radiation *r = calloc(1, sizeof *r);
-  if (!r) return NULL;
+  if (!r) {
+    snprintf(err, errlen, "out of memory (radiation model)");
+    return NULL;
+  }
   r->mode = mode;
+  r->body = body;
   r->tmax = tmax;
   r->dt = dt_sim;
   r->opts = opts ? *opts : hd_ss_opts_default();
@@ -84,14 +88,18 @@ hd_radiation *hd_radiation_build(const hd_hydro_db *db, int body, hd_radiation_m
     }
   } else if (mode == HD_RADIATION_CONVOLUTION) {
     r->nk = (int)lround(tmax / dt_sim) + 1;
-    r->K = malloc(sizeof(double) * (size_t)r->nk * 36);
+    r->ndof = db->ndof;
+    r->K = malloc(sizeof(double) * (size_t)r->nk * 6 * r->ndof);
     if (!r->K) {
+      snprintf(err, errlen, "out of memory (impulse response, %d samples)", r->nk);
       hd_radiation_free(r);
       return NULL;
     }
     for (int k = 0; k < r->nk; k++)
       for (int i = 0; i < 6; i++)
-        for (int j = 0; j < 6; j++) r->K[(size_t)k * 36 + 6 * i + j] = irf(db, body, i, j, k * dt_sim);
+        for (int jb = 0; jb < db->nbody; jb++)
+          for (int j = 0; j < 6; j++)
+            r->K[((size_t)k * 6 + i) * r->ndof + 6 * jb + j] = irf(db, body, i, jb, j, k * dt_sim);
   }
   return r;
 }
@@ -103,8 +111,11 @@ void hd_radiation_report(const hd_radiation *r, FILE *f) {
           "reflected", "stable");
   for (int p = 0; p < r->npair; p++) {
     const hd_ss_pair *q = &r->pair[p];
-    char name[32];
-    snprintf(name, sizeof name, "%s-%s", dof_name[q->i], dof_name[q->j]);
+    char name[48];
+    if (q->jb == r->body)
+      snprintf(name, sizeof name, "%s-%s", dof_name[q->i], dof_name[q->j]);
+    else
+      snprintf(name, sizeof name, "%s-%s@%d", dof_name[q->i], dof_name[q->j], q->jb + 1);
     fprintf(f, "  %-13s %5d %10.3e %10.3e %12.4g %9d %s\n", name, q->order, q->err_K, q->err_B, q->max_re,
             q->nreflected, q->max_re < 0 ? "yes" : "NO");
   }
@@ -138,7 +149,8 @@ static void add_at_cm(double *wrench, int b, const double f[6], const double d[3
  * (pure, any t >= t_c); advance commits. No CVODE states are needed. */
 
 typedef struct ss_mode {
-  int entry;             /* index into ss->entry */
+  int entry;             /* entry the force acts on (index into ss->h) */
+  int src;               /* entry whose velocity drives it */
   int i, j;              /* force DOF, velocity DOF */
   double complex s, w;   /* pole, output weight */
   double complex E, g0, g1; /* for h = dt */
@@ -180,6 +192,13 @@ static void mode_coefficients(double complex s, double h, double complex *E, dou
   }
 }
 
+/* Index in list[n] of the hydro entry that is body `body` of database db, or -1. */
+static int entry_of(const hd_model *m, const int *list, int n, const hd_hydro_db *db, int body) {
+  for (int e = 0; e < n; e++)
+    if (m->hydro[list[e]].db == db && m->hydro[list[e]].db_body == body) return e;
+  return -1;
+}
+
 static int ss_create(const hd_model *m, void *user, void **self, char *err, size_t n) {
   ss *q = calloc(1, sizeof *q);
   if (!q) return HD_ENOMEM;
@@ -195,17 +214,23 @@ static int ss_create(const hd_model *m, void *user, void **self, char *err, size
     ss_destroy(q);
     return HD_ENOMEM;
   }
-  for (int h = 0; h < m->nhydro; h++) {
-    const hd_linear_hydro *hy = &m->hydro[h];
-    if (!hy->rad || hy->radiation != HD_RADIATION_STATE_SPACE) continue;
-    int e = q->ne++;
-    q->h[e] = h;
+  for (int h = 0; h < m->nhydro; h++)
+    if (m->hydro[h].rad && m->hydro[h].radiation == HD_RADIATION_STATE_SPACE) q->h[q->ne++] = h;
+  if (q->ne > 64) {
+    snprintf(err, n, "state-space radiation supports at most 64 bodies (got %d)", q->ne);
+    ss_destroy(q);
+    return HD_EINVAL;
+  }
+  for (int e = 0; e < q->ne; e++) {
+    const hd_linear_hydro *hy = &m->hydro[q->h[e]];
     for (int p = 0; p < hy->rad->npair; p++) {
       const hd_ss_pair *pr = &hy->rad->pair[p];
-      int no = pr->order;
+      int no = pr->order, src = entry_of(m, q->h, q->ne, hy->db, pr->jb);
+      if (src < 0) continue; /* that body of the database is not in the scene */
       for (int k = 0; k < no;) {
         ss_mode *md = &q->mode[q->nmode++];
         md->entry = e;
+        md->src = src;
         md->i = pr->i;
         md->j = pr->j;
         double sr = pr->A[(size_t)k * no + k];
@@ -238,7 +263,7 @@ static double complex predict(const ss *q, int k, const double *nu_now, double t
   const ss_mode *md = &q->mode[k];
   double h = t - q->tc;
   if (!q->started || h <= 0) return q->z[k];
-  double u0 = q->u[6 * md->entry + md->j], u1 = nu_now[md->j];
+  double u0 = q->u[6 * md->src + md->j], u1 = nu_now[md->j];
   double complex E, g0, g1;
   if (fabs(h - q->m->dt) <= 1e-12 * q->m->dt) {
     E = md->E;
@@ -262,7 +287,7 @@ static int ss_compute(const void *self, const hd_model *m, double t, const hd_bo
   }
   for (int k = 0; k < q->nmode; k++) {
     const ss_mode *md = &q->mode[k];
-    f[md->entry][md->i] -= creal(md->w * predict(q, k, nu[md->entry], t));
+    f[md->entry][md->i] -= creal(md->w * predict(q, k, nu[md->src], t));
   }
   for (int e = 0; e < q->ne; e++) add_at_cm(wrench, m->hydro_body[q->h[e]], f[e], d[e]);
   return 0;
@@ -274,7 +299,7 @@ static void ss_advance(void *self, const hd_model *m, double t, const hd_body_st
   double nu[64][6], d[3];
   for (int e = 0; e < q->ne && e < 64; e++)
     ref_velocity(&m->hydro[q->h[e]], &bodies[m->hydro_body[q->h[e]]], nu[e], d);
-  for (int k = 0; k < q->nmode; k++) q->z[k] = predict(q, k, nu[q->mode[k].entry], t);
+  for (int k = 0; k < q->nmode; k++) q->z[k] = predict(q, k, nu[q->mode[k].src], t);
   for (int e = 0; e < q->ne && e < 64; e++) memcpy(q->u + 6 * e, nu[e], 6 * sizeof(double));
   q->tc = t;
   q->started = 1;
@@ -296,10 +321,11 @@ typedef struct conv {
   const hd_model *m;
   int nh;            /* hydro entries with convolution */
   int *h;            /* their indices */
-  int cap;           /* history length per entry (nk - 1) */
+  int cap;           /* history length per entry (nk) */
   double *hist;      /* [nh][cap][6]: nu at t - dt, t - 2 dt, ... (ring) */
   int head;          /* ring index of the newest entry */
   int count;         /* entries stored */
+  double tc;         /* s, time of the newest entry */
 } conv;
 
 static void conv_destroy(void *self) {
@@ -322,9 +348,14 @@ static int conv_create(const hd_model *m, void *user, void **self, char *err, si
   for (int h = 0; h < m->nhydro; h++)
     if (m->hydro[h].rad && m->hydro[h].radiation == HD_RADIATION_CONVOLUTION) {
       c->h[c->nh++] = h;
-      int cap = m->hydro[h].rad->nk - 1;
+      int cap = m->hydro[h].rad->nk;
       if (cap > c->cap) c->cap = cap;
     }
+  if (c->nh > 64) {
+    snprintf(err, n, "convolution radiation supports at most 64 bodies (got %d)", c->nh);
+    conv_destroy(c);
+    return HD_EINVAL;
+  }
   if (c->cap < 1) c->cap = 1;
   c->hist = calloc((size_t)(c->nh ? c->nh : 1) * c->cap * 6, sizeof(double));
   if (!c->hist) {
@@ -342,30 +373,61 @@ static void conv_reset(void *self) {
   memset(c->hist, 0, sizeof(double) * (size_t)(c->nh ? c->nh : 1) * c->cap * 6);
 }
 
+/* out[i] = sum_j K(tau)_{i, col+j} v_j, K linear between its samples. */
+static void kernel_times(const hd_radiation *r, double tau, int col, const double *v, double out[6]) {
+  double x = tau / r->dt;
+  int k = (int)floor(x);
+  double f = x - k;
+  if (f < 1e-9) f = 0; /* on a sample: the multibody path, every step */
+  if (k >= r->nk - 1) {
+    k = r->nk - 1;
+    f = 0;
+  }
+  const double *K0 = r->K + (size_t)k * 6 * r->ndof, *K1 = f > 0 ? K0 + 6 * r->ndof : K0;
+  for (int i = 0; i < 6; i++) {
+    double s = 0;
+    for (int j = 0; j < 6; j++) {
+      size_t q = (size_t)i * r->ndof + col + j;
+      s += ((1 - f) * K0[q] + f * K1[q]) * v[j];
+    }
+    out[i] = s;
+  }
+}
+
 static int conv_compute(const void *self, const hd_model *m, double t, const hd_body_state *bodies,
                         const double *x, double *wrench) {
   const conv *c = self;
+  double nu[64][6], d[64][3];
+  if (c->nh > 64) return -1;
+  for (int e = 0; e < c->nh; e++)
+    ref_velocity(&m->hydro[c->h[e]], &bodies[m->hydro_body[c->h[e]]], nu[e], d[e]);
+  /* The current velocities sit at tau = 0; the stored ones at
+   * tau = (t - tc) + k dt, k = 0, 1, ... (t - tc is dt on the multibody path,
+   * anything in [0, dt] inside a CVODE step). Trapezoid over these nodes up
+   * to tau = tmax; before t = 0 the body was at rest. Every entry of the same
+   * database drives this one through its columns of K. */
+  double tau0 = c->count > 0 ? fmax(t - c->tc, 0.0) : 0.0;
   for (int e = 0; e < c->nh; e++) {
     const hd_linear_hydro *hy = &m->hydro[c->h[e]];
     const hd_radiation *r = hy->rad;
-    int b = m->hydro_body[c->h[e]];
-    double nu[6], d[3], f[6] = {0, 0, 0, 0, 0, 0};
-    ref_velocity(hy, &bodies[b], nu, d);
-    /* Trapezoid over tau = m dt, m = 0 .. nk-1: the current velocity at
-     * m = 0, the history before it; the motion starts at t = 0 from rest
-     * history, so missing samples are zero. */
-    int last = r->nk - 1 < c->count ? r->nk - 1 : c->count;
-    for (int k = 0; k <= last; k++) {
-      const double *v = k == 0 ? nu : c->hist + ((size_t)e * c->cap + (size_t)((c->head - (k - 1) + c->cap) % c->cap)) * 6;
-      double wk = (k == 0 || k == r->nk - 1) ? 0.5 : 1.0;
-      const double *Kk = r->K + (size_t)k * 36;
-      for (int i = 0; i < 6; i++) {
-        double s = 0;
-        for (int j = 0; j < 6; j++) s += Kk[6 * i + j] * v[j];
-        f[i] -= wk * r->dt * s;
+    double tmax = (r->nk - 1) * r->dt, f[6] = {0, 0, 0, 0, 0, 0};
+    for (int e2 = 0; e2 < c->nh; e2++) {
+      const hd_linear_hydro *h2 = &m->hydro[c->h[e2]];
+      if (h2->db != hy->db) continue;
+      int col = 6 * h2->db_body;
+      double prev[6], cur[6], ptau = 0;
+      kernel_times(r, 0, col, nu[e2], prev);
+      for (int k = 0; k < c->count; k++) {
+        double tau = tau0 + k * r->dt;
+        if (tau > tmax + 1e-9 * r->dt) break;
+        const double *v = c->hist + ((size_t)e2 * c->cap + (size_t)((c->head - k + c->cap) % c->cap)) * 6;
+        kernel_times(r, tau, col, v, cur);
+        for (int i = 0; i < 6; i++) f[i] -= 0.5 * (tau - ptau) * (prev[i] + cur[i]);
+        memcpy(prev, cur, sizeof prev);
+        ptau = tau;
       }
     }
-    add_at_cm(wrench, b, f, d);
+    add_at_cm(wrench, m->hydro_body[c->h[e]], f, d[e]);
   }
   return 0;
 }
@@ -380,6 +442,7 @@ static void conv_advance(void *self, const hd_model *m, double t, const hd_body_
     memcpy(c->hist + ((size_t)e * c->cap + head) * 6, nu, 6 * sizeof(double));
   }
   c->head = head;
+  c->tc = t;
   if (c->count < c->cap) c->count++;
 }
 

@@ -19,21 +19,25 @@
 
 typedef struct hd_radiation {
   hd_radiation_mode mode;
+  int body;             /* the database body this model is for */
   double tmax;          /* s */
   /* state space */
   int npair;
-  hd_ss_pair *pair;     /* pairs (i, j) within the body's 6 DOFs with non-negligible K */
+  hd_ss_pair *pair;     /* pairs (force DOF i of this body, DOF j of database body jb)
+                           with non-negligible K: the body's own and its coupling to others */
   int nstate;           /* sum of the pairs' orders */
   hd_ss_opts opts;
   /* convolution */
   double dt;            /* s, the sim's step */
   int nk;               /* samples of K: t = 0 .. (nk - 1) dt */
-  double *K;            /* [nk][6][6] */
+  int ndof;             /* the database's DOFs (6 x bodies) */
+  double *K;            /* [nk][6][ndof]: this body's rows, every body's columns */
 } hd_radiation;
 
-/* Build the radiation model of body `body` of the database. For the state
- * space, `opts` may be NULL (defaults); pairs whose K never exceeds 1e-4 of
- * the largest diagonal K are left out. NULL with a message on failure. */
+/* Build the radiation model of body `body` of the database: the memory force
+ * on it from the motion of every body of the database. For the state space,
+ * `opts` may be NULL (defaults); pairs whose K never exceeds 1e-4 of the
+ * largest diagonal K of the body are left out. NULL with a message on failure. */
 hd_radiation *hd_radiation_build(const hd_hydro_db *db, int body, hd_radiation_mode mode,
                                  double tmax, double dt_sim, const hd_ss_opts *opts, char *err,
                                  size_t errlen);

@@ -139,7 +139,7 @@ void hd_ss_pair_frequency(const hd_ss_pair *p, double w, double *B, double *dA) 
     }
   }
   if (B) *B = creal(H);
-  if (dA) *dA = -cimag(H) / w;
+  if (dA) *dA = cimag(H) / w; /* H(iw) = B + i w (A - A_inf) */
 }
 
 int hd_ss_fit(const double *K, int kstride, int nt, const double *w, const double *B, int bstride,

@@ -24,7 +24,8 @@ typedef struct hd_ss_opts {
 hd_ss_opts hd_ss_opts_default(void); /* dt 0.1 s, tmax 60 s, max_order 16, tol 0.01 */
 
 typedef struct hd_ss_pair {
-  int i, j;          /* force DOF, velocity DOF */
+  int i, j;          /* force DOF, velocity DOF (0..5 within their bodies) */
+  int jb;            /* database body whose velocity drives the pair (the force's own, or another) */
   int order;         /* states (0: K negligible, nothing fitted) */
   double *A;         /* order x order, row-major */
   double *b;         /* order */
@@ -44,7 +45,8 @@ int hd_ss_fit(const double *K, int kstride, int nt, const double *w, const doubl
 void hd_ss_pair_free(hd_ss_pair *p);
 
 /* Damping and added-mass change of a fitted pair at frequency w:
- * B(w) = Re H(iw) and A(w) - A_inf = -Im H(iw) / w with H(s) = c^T (s I - A)^-1 b. */
+ * B(w) = Re H(iw) and A(w) - A_inf = Im H(iw) / w with H(s) = c^T (s I - A)^-1 b
+ * (H(iw) = int K e^{-iwt} dt = B + iw (A - A_inf)). */
 void hd_ss_pair_frequency(const hd_ss_pair *p, double w, double *B, double *dA);
 
 #endif

@@ -214,6 +214,14 @@ static int probe(hd_added_mass *am, hd_sim *s, const double *W) {
   return HD_OK;
 }
 
+/* Slot (index into am->ib) of the ODE body carrying model body b, or -1. */
+static int slot_of(const hd_added_mass *am, const hd_sim *s, int b) {
+  int ib = hd_ode_world_ibody_of(s->ode, b);
+  for (int i = 0; ib >= 0 && i < am->nb; i++)
+    if (am->ib[i] == ib) return i;
+  return -1;
+}
+
 /* Block-diagonal A at the ODE bodies' CMs for the current state and the
  * velocity-dependent part of the added-mass wrench (hd_linear_hydro_added_mass). */
 static void assemble_added_mass(hd_added_mass *am, const hd_sim *s) {
@@ -233,6 +241,21 @@ static void assemble_added_mass(hd_added_mass *am, const hd_sim *s) {
       for (int c = 0; c < 6; c++) am->A[(size_t)(6 * i + r) * n + 6 * i + c] += Ab[6 * r + c];
     }
   }
+  /* Bodies sharing a database are coupled through its off-diagonal blocks. */
+  for (int h1 = 0; h1 < s->m->nhydro; h1++)
+    for (int h2 = 0; h2 < s->m->nhydro; h2++) {
+      int b1 = s->m->hydro_body[h1], b2 = s->m->hydro_body[h2];
+      int i1 = slot_of(am, s, b1), i2 = slot_of(am, s, b2);
+      if (i1 < 0 || i2 < 0) continue;
+      double at1[3], at2[3], A12[36], bias[6];
+      hd_ode_world_ibody_com(s->ode, am->ib[i1], at1);
+      hd_ode_world_ibody_com(s->ode, am->ib[i2], at2);
+      if (!hd_linear_hydro_added_mass_pair(s->m, h1, h2, &s->bs[b1], &s->bs[b2], at1, at2, A12, bias)) continue;
+      for (int r = 0; r < 6; r++) {
+        am->bias[6 * i1 + r] += bias[r];
+        for (int c = 0; c < 6; c++) am->A[(size_t)(6 * i1 + r) * n + 6 * i2 + c] += A12[6 * r + c];
+      }
+    }
 }
 
 /* Each hydro body's own share -A_b a + bias_b of the solved wrench, moved to
@@ -250,6 +273,17 @@ static void report_shares(const hd_added_mass *am, const hd_sim *s, double *adde
     for (int r = 0; r < 6; r++) {
       f[r] = bias[r];
       for (int c = 0; c < 6; c++) f[r] -= Ab[6 * r + c] * am->acc[6 * i + c];
+    }
+    for (int h2 = 0; h2 < s->m->nhydro; h2++) {
+      int b2 = s->m->hydro_body[h2], i2 = slot_of(am, s, b2);
+      double at2[3], A12[36], bias12[6];
+      if (i2 < 0) continue;
+      hd_ode_world_ibody_com(s->ode, am->ib[i2], at2);
+      if (!hd_linear_hydro_added_mass_pair(s->m, h, h2, &s->bs[b], &s->bs[b2], at, at2, A12, bias12)) continue;
+      for (int r = 0; r < 6; r++) {
+        f[r] += bias12[r];
+        for (int c = 0; c < 6; c++) f[r] -= A12[6 * r + c] * am->acc[6 * i2 + c];
+      }
     }
     for (int k = 0; k < 3; k++) d[k] = at[k] - s->bs[b].com[k];
     hd_wrench_transfer(f, d, fb);

@@ -132,8 +132,13 @@ void hd_model_free(hd_model *m) {
   for (int h = 0; m->hydro && h < m->nhydro; h++) {
     hd_radiation_free(m->hydro[h].rad);
     free(m->hydro[h].drag);
-    hd_hydro_db_free(m->hydro[h].db);
   }
+  for (int k = 0; k < m->ndb; k++) {
+    hd_hydro_db_free(m->dbs[k]);
+    free(m->db_path[k]);
+  }
+  free(m->dbs);
+  free(m->db_path);
   hd_waves_free(m->waves);
   free(m->hydro);
   free(m->hydro_body);

@@ -407,12 +407,45 @@ static void scene_relative(const sc *c, const char *name, char *out, size_t cap)
 
 /* The BEM database keys of a hydro block: load it, add its A_inf and C into
  * the linear terms, build the radiation model. */
-static int compile_database(const sc *c, const hd_ynode *h, const char *path, const hd_model *m,
+/* The database in `file` (ulen), loaded once per model: entries naming the
+ * same file share it, which is what couples them hydrodynamically. */
+static int shared_database(const sc *c, const hd_ynode *at, const char *kp, const char *file, double ulen,
+                           double tmax, hd_model *m, hd_hydro_db **out) {
+  char msg[512];
+  for (int k = 0; k < m->ndb; k++)
+    if (strcmp(m->db_path[k], file) == 0 && m->dbs[k]->ulen == ulen) {
+      *out = m->dbs[k];
+      return 0;
+    }
+  hd_hydro_db **nd = realloc(m->dbs, sizeof *nd * (size_t)(m->ndb + 1));
+  char **np = nd ? realloc(m->db_path, sizeof *np * (size_t)(m->ndb + 1)) : NULL;
+  if (nd) m->dbs = nd;
+  if (np) m->db_path = np;
+  if (!nd || !np) return sc_nomem(c);
+  hd_hydro_db *db = hd_hydro_db_load(file, m->rho, m->g, ulen, msg, sizeof msg);
+  if (!db) return sc_fail(c, at, kp, "%s", msg);
+  m->dbs[m->ndb] = db;
+  m->db_path[m->ndb] = strdup(file);
+  m->ndb++;
+  if (!m->db_path[m->ndb - 1]) return sc_nomem(c);
+  if (!db->has_Ainf) {
+    /* No period-0 rows: A_inf from A(w) and K(t) (Ogilvie's relation). */
+    db->Ainf = malloc(sizeof(double) * (size_t)db->ndof * db->ndof);
+    if (!db->Ainf) return sc_nomem(c);
+    hd_irf_ainf_ogilvie(db, tmax, db->Ainf);
+    db->has_Ainf = 1;
+    db->ainf_estimated = 1;
+  }
+  *out = db;
+  return 0;
+}
+
+static int compile_database(const sc *c, const hd_ynode *h, const char *path, hd_model *m,
                             hd_linear_hydro *out) {
   const hd_ynode *dbn = hd_ynode_get(h, "database");
   static const char *const others[] = {"database_body", "ulen", "radiation", "radiation_tmax",
                                        "excitation", "hydrostatics", "mean_drift", NULL};
-  char kp[SC_PATH], name[HD_PATH_MAX], file[HD_PATH_MAX + 256], msg[512];
+  char kp[SC_PATH], name[HD_PATH_MAX], file[HD_PATH_MAX + 256], msg[512] = "";
   int rc;
   if (!dbn) {
     for (int i = 0; others[i]; i++)
@@ -437,24 +470,23 @@ static int compile_database(const sc *c, const hd_ynode *h, const char *path, co
       (rc = get_choice(c, h, path, "mean_drift", onoff, "database or none", &drift)))
     return rc;
   scene_relative(c, name, file, sizeof file);
-  out->db = hd_hydro_db_load(file, m->rho, m->g, ulen, msg, sizeof msg);
-  if (!out->db) return sc_fail(c, dbn, kp, "%s", msg);
-  const hd_hydro_db *db = out->db;
+  hd_hydro_db *db = NULL;
+  if ((rc = shared_database(c, dbn, kp, file, ulen, tmax, m, &db))) return rc;
+  out->db = db;
   if (body != floor(body) || body >= db->nbody) {
     sub(kp, path, "database_body");
     return sc_fail(c, hd_ynode_get(h, "database_body"), kp, "the database has %d bod%s", db->nbody,
                    db->nbody == 1 ? "y" : "ies");
   }
   out->db_body = (int)body;
+  for (int k = 0; k < m->nhydro; k++)
+    if (&m->hydro[k] != out && m->hydro[k].db == db && m->hydro[k].db_body == out->db_body) {
+      sub(kp, path, hd_ynode_get(h, "database_body") ? "database_body" : "database");
+      return sc_fail(c, hd_ynode_get(h, hd_ynode_get(h, "database_body") ? "database_body" : "database"), kp,
+                     "body %d of this database is already bodies[%d]", out->db_body, m->hydro_body[k]);
+    }
   int o = 6 * out->db_body, n = db->ndof;
-  double *ainf = db->Ainf, *ogilvie = NULL;
-  if (!db->has_Ainf) {
-    /* No period-0 rows: A_inf from A(w) and K(t) (Ogilvie's relation). */
-    ogilvie = malloc(sizeof(double) * (size_t)n * n);
-    if (!ogilvie) return sc_nomem(c);
-    hd_irf_ainf_ogilvie(db, tmax, ogilvie);
-    ainf = ogilvie;
-  }
+  const double *ainf = db->Ainf;
   for (int i = 0; i < 6; i++)
     for (int j = 0; j < 6; j++) {
       /* BEM output is symmetric only to its accuracy (the ITI barge's A15
@@ -462,7 +494,6 @@ static int compile_database(const sc *c, const hd_ynode *h, const char *path, co
       out->A[6 * i + j] += 0.5 * (ainf[(size_t)(o + i) * n + o + j] + ainf[(size_t)(o + j) * n + o + i]);
       if (hst && db->has_C) out->C[6 * i + j] += db->C[(size_t)(o + i) * n + o + j];
     }
-  free(ogilvie);
   out->radiation = (hd_radiation_mode)rad;
   out->radiation_tmax = tmax;
   out->excitation = exc && db->nwx > 0;
@@ -623,7 +654,7 @@ static int compile_drag(const sc *c, const hd_ynode *h, const char *path, hd_lin
   return 0;
 }
 
-static int compile_hydro(const sc *c, const hd_ynode *h, const char *path, const hd_model *m,
+static int compile_hydro(const sc *c, const hd_ynode *h, const char *path, hd_model *m,
                          hd_linear_hydro *out) {
   static const char *const keys[] = {"reference_point", "stiffness", "added_mass",
                                      "linear_damping", "quadratic_damping", "constant_force",

@@ -64,10 +64,13 @@ static int module_add(hd_sim *s, const hd_force_ops *ops, void *user, int acts_o
                   : hd_sim_fail(s, HD_EINVAL, "force module '%s': has states but no derivative", ops->name);
   }
   md->xoff = s->nx;
-  s->nmod++;
   if (md->nx > 0) {
     double *nx = realloc(s->x, sizeof(double) * (size_t)(s->nx + md->nx));
-    if (!nx) return hd_sim_fail(s, HD_ENOMEM, "out of memory");
+    if (!nx) {
+      if (ops->destroy) ops->destroy(md->self);
+      free(md->wrench);
+      return hd_sim_fail(s, HD_ENOMEM, "out of memory");
+    }
     s->x = nx;
     if (md->ops->init_state)
       md->ops->init_state(md->self, s->m, s->x + md->xoff);
@@ -75,6 +78,7 @@ static int module_add(hd_sim *s, const hd_force_ops *ops, void *user, int acts_o
       memset(s->x + md->xoff, 0, sizeof(double) * (size_t)md->nx);
     s->nx += md->nx;
   }
+  s->nmod++; /* registered only once everything it needs exists */
   return HD_OK;
 }
 
@@ -233,8 +237,9 @@ int hd_sim_reset(hd_sim *s) {
       memset(s->x + md->xoff, 0, sizeof(double) * (size_t)md->nx);
   }
   int rc = hd_sim_backend_reset(s);
-  if (rc) return rc;
-  return hd_sim_record_forces(s);
+  if (!rc) rc = hd_sim_record_forces(s);
+  if (rc) s->failed = 1;
+  return rc;
 }
 
 int hd_sim_add_force(hd_sim *s, const hd_force_ops *ops, void *user) {
@@ -245,7 +250,10 @@ int hd_sim_add_force(hd_sim *s, const hd_force_ops *ops, void *user) {
   if (rc) return rc;
   char msg[256];
   rc = rebuild(s, msg, sizeof msg);
-  if (rc) return hd_sim_fail(s, rc, "%s", msg);
+  if (rc) {
+    s->failed = 1; /* the back-end may be half built: refuse to step */
+    return hd_sim_fail(s, rc, "%s", msg);
+  }
   return HD_OK;
 }
 

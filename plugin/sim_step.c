@@ -176,10 +176,19 @@ int hd_sim_record_forces(hd_sim *s) {
 
 int hd_sim_step(hd_sim *s) {
   if (!s) return HD_EINVAL;
-  if (s->failed) return HD_ESTATE;
+  if (s->failed || (!s->sb && !s->ode)) return HD_ESTATE;
   s->started = 1;
   size_t nb = (size_t)s->m->nbody;
   memcpy(s->bs_prev, s->bs, nb * sizeof(hd_body_state));
+  /* A command changed since the forces were last evaluated: evaluate them
+   * now, before the modules commit this state into their histories. */
+  if (s->forces_version != s->cmd_version) {
+    int rc = hd_sim_record_forces(s);
+    if (rc) {
+      s->failed = 1;
+      return rc;
+    }
+  }
   for (int i = 0; i < s->nmod; i++)
     if (s->mod[i].ops->advance)
       s->mod[i].ops->advance(s->mod[i].self, s->m, s->t, s->bs, s->mod[i].nx ? s->x + s->mod[i].xoff : NULL);

@@ -84,6 +84,20 @@ static void assemble(const hd_single_body *sb, const hd_cluster *c, const double
       for (int i = 0; i < 6; i++) f[i] += bias[i];
     }
   }
+  /* Members sharing a database are coupled through its off-diagonal blocks;
+   * both act and move at the composite CM here. */
+  for (int k1 = 0; k1 < c->nmember; k1++)
+    for (int k2 = 0; k2 < c->nmember; k2++) {
+      int b1 = c->member[k1], b2 = c->member[k2];
+      for (int h1 = 0; h1 < m->nhydro; h1++)
+        for (int h2 = 0; h2 < m->nhydro; h2++) {
+          if (m->hydro_body[h1] != b1 || m->hydro_body[h2] != b2) continue;
+          double A12[36], bias[6];
+          if (!hd_linear_hydro_added_mass_pair(m, h1, h2, &bodies[b1], &bodies[b2], yc, yc, A12, bias)) continue;
+          for (int i = 0; i < 36; i++) Mm[i] += A12[i];
+          for (int i = 0; i < 6; i++) f[i] += bias[i];
+        }
+    }
   /* Gyroscopic moment of the rigid inertia: d(I w)/dt = I dw/dt + w x I w. */
   double Iw_w[3], g[3];
   hd_mat3_vec(Iw, yc + 10, Iw_w);
@@ -142,6 +156,21 @@ hd_single_body *hd_single_body_create(hd_sim *s, char *err, size_t errlen) {
   if (!sb) return NULL;
   sb->sim = s;
   if (hd_clusters_build(s->m, HD_GROUP_FIXED, &sb->cl)) goto nomem;
+  /* The composite equations are solved cluster by cluster: bodies coupled
+   * through a shared database must be in one cluster. */
+  for (int h1 = 0; h1 < s->m->nhydro; h1++)
+    for (int h2 = 0; h2 < s->m->nhydro; h2++) {
+      const hd_linear_hydro *a = &s->m->hydro[h1], *b = &s->m->hydro[h2];
+      int b1 = s->m->hydro_body[h1], b2 = s->m->hydro_body[h2];
+      if (h1 != h2 && a->db && a->db == b->db && sb->cl.cluster_of[b1] != sb->cl.cluster_of[b2]) {
+        if (err && errlen)
+          snprintf(err, errlen, "single-body formulation: bodies '%s' and '%s' share a hydro database (they are "
+                   "coupled) but are not welded together; use the multibody formulation",
+                   s->m->body[b1].name, s->m->body[b2].name);
+        hd_single_body_destroy(sb);
+        return NULL;
+      }
+    }
   sb->free_cluster = malloc(sizeof(int) * (size_t)sb->cl.ncluster);
   if (!sb->free_cluster) goto nomem;
   for (int c = 0; c < sb->cl.ncluster; c++)
@@ -242,6 +271,26 @@ int hd_single_body_step(hd_sim *s) {
           s->wrench_added[6 * b + r] += bias[r];
           for (int q = 0; q < 6; q++) s->wrench_added[6 * b + r] -= A[6 * r + q] * ab[q];
         }
+      }
+      /* Coupling with the other members sharing its database, evaluated at
+       * the composite CM (where -A nu_dot = -A_c a + bias) and moved to b's CM. */
+      for (int h1 = 0; h1 < m->nhydro; h1++) {
+        if (m->hydro_body[h1] != b) continue;
+        for (int k2 = 0; k2 < c->nmember; k2++)
+          for (int h2 = 0; h2 < m->nhydro; h2++) {
+            int b2 = c->member[k2];
+            double A12[36], bias[6], fc[6], fb[6], dc[3];
+            if (m->hydro_body[h2] != b2 ||
+                !hd_linear_hydro_added_mass_pair(m, h1, h2, &s->bs[b], &s->bs[b2], yc, yc, A12, bias))
+              continue;
+            for (int r = 0; r < 6; r++) {
+              fc[r] = bias[r];
+              for (int q = 0; q < 6; q++) fc[r] -= A12[6 * r + q] * a[q];
+            }
+            for (int j = 0; j < 3; j++) dc[j] = yc[j] - s->bs[b].com[j];
+            hd_wrench_transfer(fc, dc, fb);
+            for (int r = 0; r < 6; r++) s->wrench_added[6 * b + r] += fb[r];
+          }
       }
       for (int r = 0; r < 6; r++) s->wrench_total[6 * b + r] += s->wrench_added[6 * b + r];
       hd_sim_origin_acceleration(&s->bs[b], yc, a, s->acc + 6 * b);

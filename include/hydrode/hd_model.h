@@ -78,7 +78,7 @@ typedef struct hd_linear_hydro {
 
   /* BEM database terms (hydro.database); db is NULL without one. The
    * database's A_inf and hydrostatic C are already added into A and C. */
-  struct hd_hydro_db *db;      /* owned by the model */
+  struct hd_hydro_db *db;      /* one of the model's dbs (shared by the entries naming the same file) */
   int db_body;                 /* which body of the database this is */
   hd_radiation_mode radiation;
   double radiation_tmax;       /* s, length of the impulse response used */
@@ -153,6 +153,9 @@ typedef struct hd_model {
   int nhydro;
   hd_linear_hydro *hydro;
   int *hydro_body;               /* body index of each hydro entry */
+  int ndb;                       /* BEM databases loaded (owned), one per distinct file */
+  struct hd_hydro_db **dbs;
+  char **db_path;                /* the file each was loaded from */
 
   struct hd_waves *waves;        /* incident waves (owned), NULL for still water */
   int nprobe;                    /* wave elevation probes */
