@@ -19,9 +19,10 @@ double *hd_irf_compute(const hd_hydro_db *db, double dt, int nt);
 
 /* Infinite-frequency added mass from A(w) and K(t) by Ogilvie's relation,
  *   A_inf = A(w) + (1/w) int_0^inf K(t) sin(w t) dt,
- * evaluated at every database frequency in the upper half of the band and
- * averaged (the relation holds at every w; the average smooths the
- * truncation of K at tmax, s). out: ndof x ndof row-major. */
+ * evaluated at every database frequency w with w tmax >= 2 pi, and the
+ * median taken (the relation holds at every w; the median ignores the
+ * frequencies spoiled by irregular-frequency spikes, which a BEM database
+ * without lid removal has). out: ndof x ndof row-major. */
 void hd_irf_ainf_ogilvie(const hd_hydro_db *db, double tmax, double *out);
 
 #endif

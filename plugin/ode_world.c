@@ -236,15 +236,44 @@ void hd_ode_world_restore(hd_ode_world *w) {
   }
 }
 
-static void add_joint_springs(hd_ode_world *w) {
+/* Velocity of the CM of the ODE body carrying model body b, and its angular
+ * velocity, from b's published (time-synchronised) kinematics; zero for the
+ * world or a grounded body. */
+static void ode_body_velocity(const hd_ode_world *w, const hd_body_state *bodies, int b, double v[3],
+                              double om[3]) {
+  v[0] = v[1] = v[2] = om[0] = om[1] = om[2] = 0;
+  if (b == HD_WORLD) return;
+  int ib = hd_ode_world_ibody_of(w, b);
+  if (ib < 0) return;
+  const dReal *c = dBodyGetPosition(w->body[ib]);
+  double r[3] = {c[0] - bodies[b].com[0], c[1] - bodies[b].com[1], c[2] - bodies[b].com[2]}, wr[3];
+  hd_cross(bodies[b].omega, r, wr);
+  for (int k = 0; k < 3; k++) {
+    v[k] = bodies[b].vel[k] + wr[k];
+    om[k] = bodies[b].omega[k];
+  }
+}
+
+/* Joint springs and dampers. The rates are ODE's definitions (the joint axis
+ * turning with body1, rate = axis . (velocity of body1 - of body2)) evaluated
+ * with the sim's synchronised velocities: ODE's own are half a step old,
+ * which would make the damping first order (docs/numerics.md). */
+static void add_joint_springs(hd_ode_world *w, const hd_body_state *bodies) {
   for (int j = 0; j < w->m->njoint; j++) {
     const hd_joint_def *jd = &w->m->joint[j];
     if (!w->joint[j] || (jd->stiffness == 0 && jd->damping == 0)) continue;
+    int ref = jd->body1 != HD_WORLD ? jd->body1 : jd->body2;
+    double axis[3], v1[3], w1[3], v2[3], w2[3];
+    hd_mat3_vec(bodies[ref].R, jd->axis, axis);
+    ode_body_velocity(w, bodies, jd->body1, v1, w1);
+    ode_body_velocity(w, bodies, jd->body2, v2, w2);
     if (jd->type == HD_JOINT_HINGE) {
-      double th = dJointGetHingeAngle(w->joint[j]), thd = dJointGetHingeAngleRate(w->joint[j]);
+      double th = dJointGetHingeAngle(w->joint[j]);
+      double thd = axis[0] * (w1[0] - w2[0]) + axis[1] * (w1[1] - w2[1]) + axis[2] * (w1[2] - w2[2]);
       dJointAddHingeTorque(w->joint[j], -jd->stiffness * th - jd->damping * thd);
     } else if (jd->type == HD_JOINT_SLIDER) {
-      double x = dJointGetSliderPosition(w->joint[j]), xd = dJointGetSliderPositionRate(w->joint[j]);
+      double x = dJointGetSliderPosition(w->joint[j]);
+      double xd = axis[0] * (v1[0] - v2[0]) + axis[1] * (v1[1] - v2[1]) + axis[2] * (v1[2] - v2[2]);
       dJointAddSliderForce(w->joint[j], -jd->stiffness * x - jd->damping * xd);
     }
   }
@@ -269,7 +298,7 @@ int hd_ode_world_step(hd_ode_world *w, const hd_body_state *bodies, const double
       dBodyAddForce(w->body[ib], f[0], f[1], f[2]);
       dBodyAddTorque(w->body[ib], f[3], f[4], f[5]);
     }
-  add_joint_springs(w);
+  add_joint_springs(w, bodies);
   /* dWorldStep (not QuickStep): a direct solve of the constraint forces, so
    * the step is exactly affine in the applied wrenches, which the added-mass
    * probe relies on. */

@@ -312,7 +312,7 @@ int hd_sim_eval_derivatives(hd_sim *s, double t, const hd_body_state *bodies, co
   return 0;
 }
 
-int hd_sim_check_finite(hd_sim *s, const hd_body_state *bodies, const double *wrench) {
+int hd_sim_check_finite(hd_sim *s, double t, const hd_body_state *bodies, const double *wrench) {
   for (int b = 0; b < s->m->nbody; b++) {
     const hd_body_state *bs = &bodies[b];
     int ok = 1;
@@ -323,7 +323,7 @@ int hd_sim_check_finite(hd_sim *s, const hd_body_state *bodies, const double *wr
       for (int d = 0; d < 6; d++) ok &= isfinite(wrench[6 * b + d]);
     if (!ok) {
       s->failed = 1;
-      return hd_sim_fail(s, HD_ENUMERIC, "non-finite state at t = %.6g s in body '%s'", s->t,
+      return hd_sim_fail(s, HD_ENUMERIC, "non-finite state at t = %.6g s in body '%s'", t,
                          s->m->body[b].name);
     }
   }

@@ -130,8 +130,8 @@ void hd_channels_update(hd_channels *ch, const hd_sim *s);
 void hd_sim_origin_acceleration(const hd_body_state *b, const double c[3], const double acc6[6],
                                 double out[6]);
 
-/* Check every body state and the given wrench for non-finite numbers; on
- * trouble fail the sim naming the body. */
-int hd_sim_check_finite(hd_sim *s, const hd_body_state *bodies, const double *wrench);
+/* Check every body state (at time t) and the given wrench for non-finite
+ * numbers; on trouble fail the sim naming the time and the body. */
+int hd_sim_check_finite(hd_sim *s, double t, const hd_body_state *bodies, const double *wrench);
 
 #endif

@@ -99,7 +99,7 @@ int hd_sim_step_multibody(hd_sim *s) {
     memcpy(W, s->wrench_sum, n6 * sizeof(double));
   else if ((rc = hd_sim_eval_forces(s, s->t, s->bs, s->x, W, 0)))
     return rc;
-  rc = hd_sim_check_finite(s, s->bs, W);
+  rc = hd_sim_check_finite(s, s->t, s->bs, W);
   if (rc) return rc;
   if (s->nstep == 0 && (rc = half_step_kick(s, W))) return rc;
   const double *extra = NULL;
@@ -129,7 +129,7 @@ int hd_sim_step_multibody(hd_sim *s) {
     s->added_prev[k] = s->wrench_added[k];
   }
   hd_ode_world_get_states(s->ode, s->vsync, s->bs_tmp);
-  rc = hd_sim_check_finite(s, s->bs_tmp, NULL);
+  rc = hd_sim_check_finite(s, s->t + s->m->dt, s->bs_tmp, NULL);
   if (rc) return rc;
   memcpy(s->bs, s->bs_tmp, (size_t)s->m->nbody * sizeof(hd_body_state));
   for (int b = 0; b < s->m->nbody; b++) {
@@ -144,7 +144,11 @@ int hd_sim_step_multibody(hd_sim *s) {
   }
   if (s->sub) {
     rc = hd_substates_advance(s->sub, s, s->t, s->t + s->m->dt);
-    if (rc) return rc;
+    if (rc) {
+      /* Nothing of the failed step is published. */
+      memcpy(s->bs, s->bs_prev, (size_t)s->m->nbody * sizeof(hd_body_state));
+      return rc;
+    }
   }
   return HD_OK;
 }
@@ -167,7 +171,7 @@ int hd_sim_record_forces(hd_sim *s) {
   if (rc) return rc;
   /* A state can still be finite while its forces have overflowed: that step
    * has failed too, and its row must not be published. */
-  rc = hd_sim_check_finite(s, s->bs, s->wrench_sum);
+  rc = hd_sim_check_finite(s, s->t, s->bs, s->wrench_sum);
   if (rc) return rc;
   s->forces_version = s->cmd_version;
   hd_channels_update(s->ch, s);

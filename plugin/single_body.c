@@ -224,7 +224,7 @@ int hd_single_body_step(hd_sim *s) {
   hd_single_body *sb = s->sb;
   const hd_model *m = s->m;
   size_t n6 = (size_t)m->nbody * 6;
-  int rc = hd_sim_check_finite(s, s->bs, s->forces_version == s->cmd_version ? s->wrench_sum : NULL);
+  int rc = hd_sim_check_finite(s, s->t, s->bs, s->forces_version == s->cmd_version ? s->wrench_sum : NULL);
   if (rc) return rc;
   /* A changed command is a jump in the right-hand side: restart the
    * multistep history there rather than integrate across it. */
@@ -234,11 +234,11 @@ int hd_single_body_step(hd_sim *s) {
   }
   if (sb->cv && hd_cvode_advance(sb->cv, s->t + m->dt)) {
     fill_bodies(sb, sb->y, s->bs_tmp);
-    if (hd_sim_check_finite(s, s->bs_tmp, NULL)) return HD_ENUMERIC;
+    if (hd_sim_check_finite(s, s->t + m->dt, s->bs_tmp, NULL)) return HD_ENUMERIC;
     return hd_sim_fail(s, HD_ENUMERIC, "CVODE failed in the single-body formulation at t = %.6g s", s->t);
   }
   fill_bodies(sb, sb->y, s->bs_tmp);
-  rc = hd_sim_check_finite(s, s->bs_tmp, NULL);
+  rc = hd_sim_check_finite(s, s->t + m->dt, s->bs_tmp, NULL);
   if (rc) return rc;
   memcpy(s->bs, s->bs_tmp, (size_t)m->nbody * sizeof(hd_body_state));
   if (s->nx > 0) memcpy(s->x, sb->y + NY_CLUSTER * sb->nfree, sizeof(double) * (size_t)s->nx);

@@ -106,11 +106,61 @@ static void test_piston_slider(void **state) {
   hd_model_free(m);
 }
 
+/* Damped torsion about a hinge, held by the world or by a very heavy free
+ * body (joint between two ODE bodies): the free decay's logarithmic
+ * decrement is 2 pi zeta / sqrt(1 - zeta^2), zeta = c / (2 sqrt(k I)). */
+static void damped_hinge(int between_bodies) {
+  double I = 2.0e4, k = 8.0e4, zeta = 0.05, c = 2 * zeta * sqrt(k * I), wn = sqrt(k / I);
+  double Td = 2 * M_PI / (wn * sqrt(1 - zeta * zeta));
+  hd_model *m = between_bodies
+      ? tu_model("simulation: {dt: %.17g, duration: 30}\n"
+                 "environment: {g: 0}\n"
+                 "bodies:\n"
+                 "  - {name: wheel, mass: 100, inertia: [1e4, %.17g, 1e4]}\n"
+                 "  - {name: hub, mass: 1e9, inertia: [1e14, 1e14, 1e14]}\n"
+                 "joints:\n"
+                 "  - {type: hinge, body1: hub, body2: wheel, axis: [0, 1, 0], stiffness: %.17g, damping: %.17g}\n",
+                 Td / 400, I, k, c)
+      : tu_model("simulation: {dt: %.17g, duration: 30}\n"
+                 "environment: {g: 0}\n"
+                 "bodies:\n"
+                 "  - {name: wheel, mass: 100, inertia: [1e4, %.17g, 1e4]}\n"
+                 "joints:\n"
+                 "  - {type: hinge, body1: world, body2: wheel, axis: [0, 1, 0], stiffness: %.17g, damping: %.17g}\n",
+                 Td / 400, I, k, c);
+  kick kk = {0.1, {0, 0, 0, 0, 5.0e3, 0}};
+  hd_sim *s = tu_sim(m);
+  hd_sim_set_controller(s, kicker, &kk, 0);
+  long steps = lround(m->duration / m->dt);
+  double peaks[64], prev = 0, prev2 = 0;
+  int np = 0;
+  for (long i = 0; i < steps; i++) {
+    assert_int_equal(hd_sim_step(s), 0);
+    double q[6];
+    hd_sim_body_displacement(s, 0, q);
+    if (hd_sim_time(s) > 1.0 && prev > prev2 && prev > q[4] && np < 64) peaks[np++] = prev;
+    prev2 = prev;
+    prev = q[4];
+  }
+  assert_true(np >= 4);
+  double delta = log(peaks[0] / peaks[3]) / 3, expect = 2 * M_PI * zeta / sqrt(1 - zeta * zeta);
+  printf("damped hinge (%s): log decrement %.5f, analytic %.5f (%.2e)\n", between_bodies ? "two bodies" : "world",
+         delta, expect, fabs(delta / expect - 1));
+  assert_true(fabs(delta / expect - 1) < 1e-2);
+  hd_sim_destroy(s);
+  hd_model_free(m);
+}
+
+static void test_damped_hinge_world(void **state) { damped_hinge(0); }
+static void test_damped_hinge_bodies(void **state) { damped_hinge(1); }
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_torsion_hinge),
       cmocka_unit_test(test_pendulum),
       cmocka_unit_test(test_piston_slider),
+      cmocka_unit_test(test_damped_hinge_world),
+      cmocka_unit_test(test_damped_hinge_bodies),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
