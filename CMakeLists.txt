@@ -37,6 +37,8 @@ set(HD_SOURCES
   hydro/radiation_irf.c
   hydro/radiation_fit.c
   hydro/radiation.c
+  hydro/radiation_ss.c
+  hydro/radiation_conv.c
   hydro/excitation.c
   hydro/frequency_domain.c
   hydro/table_io.c

@@ -47,6 +47,14 @@ void hd_radiation_free(hd_radiation *r);
  * pole real part, reflected poles). */
 void hd_radiation_report(const hd_radiation *r, FILE *f);
 
+/* Shared by the two modules (radiation_ss.c, radiation_conv.c): nu of hydro
+ * entry hy (velocity of its reference point, angular velocity) with d = ref -
+ * CM; adding a wrench given at the reference point to body b's CM; and the
+ * index in list[n] of the hydro entry that is body `body` of database db. */
+void hd_radiation_ref_velocity(const hd_linear_hydro *hy, const hd_body_state *s, double nu[6], double d[3]);
+void hd_radiation_add_at_cm(double *wrench, int b, const double f[6], const double d[3]);
+int hd_radiation_entry_of(const hd_model *m, const int *list, int n, const struct hd_hydro_db *db, int body);
+
 /* Force modules over every hydro entry whose radiation mode matches. */
 extern const hd_force_ops hd_radiation_ss_ops;
 extern const hd_force_ops hd_radiation_conv_ops;
