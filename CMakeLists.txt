@@ -45,6 +45,8 @@ set(HD_SOURCES
   hydro/drag.c
   hydro/wamit_drift.c
   hydro/mean_drift.c
+  mooring/catenary.c
+  mooring/quasi_static.c
   plugin/builtin_forces.c
 )
 

@@ -26,7 +26,8 @@ typedef enum {
   CH_ACC,      /* comp 0..5 */
   CH_FORCE,    /* module wrench, comp 0..5, about the origin */
   CH_ADDED,    /* implicit added-mass wrench, comp 0..5 */
-  CH_WAVE      /* incident wave elevation at probe `comp` */
+  CH_WAVE,     /* incident wave elevation at probe `comp` */
+  CH_MODULE    /* a module's own channel `comp` */
 } ch_kind;
 
 typedef struct channel {
@@ -130,6 +131,18 @@ hd_channels *hd_channels_create(const hd_sim *s) {
       hd_channels_destroy(c);
       return NULL;
     }
+  for (int i = 0; i < s->nmod; i++) {
+    const hd_force_ops *op = s->mod[i].ops;
+    int nc = op->nchannel && op->channel_info && op->channel_value ? op->nchannel(s->mod[i].self, s->m) : 0;
+    for (int k = 0; k < nc; k++) {
+      char name[HD_NAME_MAX] = "", unit[16] = "", desc[128] = "";
+      op->channel_info(s->mod[i].self, s->m, k, name, unit, desc);
+      if (add(c, name, unit, desc, CH_MODULE, 0, i, k)) {
+        hd_channels_destroy(c);
+        return NULL;
+      }
+    }
+  }
   c->value = calloc((size_t)(c->n ? c->n : 1), sizeof(double));
   if (!c->value) {
     hd_channels_destroy(c);
@@ -159,6 +172,9 @@ void hd_channels_update(hd_channels *c, const hd_sim *s) {
     const hd_body_state *b = &s->bs[h->body];
     double v = NAN;
     switch (h->kind) {
+      case CH_MODULE:
+        v = s->mod[h->module].ops->channel_value(s->mod[h->module].self, s->m, s->t, s->bs, h->comp);
+        break;
       case CH_WAVE:
         v = s->m->waves ? hd_waves_elevation(s->m->waves, s->m->probe[h->comp][0], s->m->probe[h->comp][1], s->t) : 0.0;
         break;

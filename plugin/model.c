@@ -139,6 +139,7 @@ void hd_model_free(hd_model *m) {
   }
   free(m->dbs);
   free(m->db_path);
+  free(m->line);
   hd_waves_free(m->waves);
   free(m->hydro);
   free(m->hydro_body);

@@ -505,6 +505,67 @@ static int compile_database(const sc *c, const hd_ynode *h, const char *path, hd
   return 0;
 }
 
+/* mooring: {line_types: [...], lines: [...]}: quasi-static catenary lines. */
+static int compile_mooring(const sc *c, const hd_ynode *root, hd_model *m) {
+  static const char *const keys[] = {"line_types", "lines", NULL};
+  static const char *const tkeys[] = {"name", "diameter", "mass_per_length", "EA", "seabed_friction", NULL};
+  static const char *const lkeys[] = {"name", "type", "body", "fairlead", "anchor", "length", NULL};
+  const hd_ynode *mo = hd_ynode_get(root, "mooring");
+  char kp[SC_PATH], ip[SC_PATH], name[HD_NAME_MAX];
+  int rc;
+  if (!mo) return 0;
+  if ((rc = check_map(c, mo, "mooring")) || (rc = check_keys(c, mo, "mooring", keys)) ||
+      (rc = require(c, mo, "mooring", "line_types")) || (rc = require(c, mo, "mooring", "lines")))
+    return rc;
+  const hd_ynode *ts = hd_ynode_get(mo, "line_types"), *ls = hd_ynode_get(mo, "lines");
+  if (ts->kind != HD_YNODE_SEQ || ts->n < 1) return sc_fail(c, ts, "mooring.line_types", "expected a list of line types");
+  if (ls->kind != HD_YNODE_SEQ || ls->n < 1) return sc_fail(c, ls, "mooring.lines", "expected a list of lines");
+  m->line = calloc((size_t)ls->n, sizeof(hd_line_def));
+  if (!m->line) return sc_nomem(c);
+  for (int i = 0; i < ls->n; i++) {
+    const hd_ynode *l = ls->item[i];
+    hd_line_def *d = &m->line[i];
+    subi(ip, "mooring.lines", i);
+    if ((rc = check_map(c, l, ip)) || (rc = check_keys(c, l, ip, lkeys)) || (rc = require(c, l, ip, "type")) ||
+        (rc = require(c, l, ip, "body")) || (rc = require(c, l, ip, "fairlead")) ||
+        (rc = require(c, l, ip, "anchor")) || (rc = require(c, l, ip, "length")) ||
+        (rc = get_vec(c, l, ip, "fairlead", 3, d->fairlead)) || (rc = get_vec(c, l, ip, "anchor", 3, d->anchor)) ||
+        (rc = get_number(c, l, ip, "length", 0.0, 1, &d->length)))
+      return rc;
+    snprintf(d->name, sizeof d->name, "line%d", i + 1);
+    if (hd_ynode_get(l, "name")) {
+      sub(kp, ip, "name");
+      if ((rc = as_name(c, hd_ynode_get(l, "name"), kp, "", d->name))) return rc;
+    }
+    sub(kp, ip, "body");
+    if ((rc = as_name(c, hd_ynode_get(l, "body"), kp, "", name))) return rc;
+    d->body = hd_model_body_index(m, name);
+    if (d->body < 0) return sc_fail(c, hd_ynode_get(l, "body"), kp, "no body named '%s'", name);
+    /* The line's type, looked up by name. */
+    sub(kp, ip, "type");
+    if ((rc = as_name(c, hd_ynode_get(l, "type"), kp, "", name))) return rc;
+    const hd_ynode *t = NULL;
+    int ti = -1;
+    for (int k = 0; k < ts->n && !t; k++) {
+      const hd_ynode *nn = ts->item[k]->kind == HD_YNODE_MAP ? hd_ynode_get(ts->item[k], "name") : NULL;
+      if (nn && nn->kind == HD_YNODE_SCALAR && strcmp(nn->text, name) == 0) t = ts->item[k], ti = k;
+    }
+    if (!t) return sc_fail(c, hd_ynode_get(l, "type"), kp, "no line type named '%s' in mooring.line_types", name);
+    char tp[SC_PATH];
+    subi(tp, "mooring.line_types", ti);
+    if ((rc = check_map(c, t, tp)) || (rc = check_keys(c, t, tp, tkeys)) || (rc = require(c, t, tp, "diameter")) ||
+        (rc = require(c, t, tp, "mass_per_length")) || (rc = require(c, t, tp, "EA")) ||
+        (rc = get_number(c, t, tp, "diameter", 0.0, 0, &d->diameter)) ||
+        (rc = get_number(c, t, tp, "mass_per_length", 0.0, 1, &d->mass_per_length)) ||
+        (rc = get_number(c, t, tp, "EA", 0.0, 1, &d->EA)) ||
+        (rc = get_number(c, t, tp, "seabed_friction", 0.0, 0, &d->friction)))
+      return rc;
+    d->anchor_on_seabed = fabs(d->anchor[2] + m->water_depth) <= 1e-6 * m->water_depth;
+    m->nline++;
+  }
+  return 0;
+}
+
 static int compile_waves(const sc *c, const hd_ynode *root, hd_model *m) {
   static const char *const keys[] = {"type", "height", "period", "phase", "heading", "hs", "tp",
                                      "gamma", "omega_min", "omega_max", "components", "bins",
@@ -1016,7 +1077,7 @@ static int compile_platform(const sc *c, const hd_ynode *root, hd_model *m) {
 int hd_scene_compile(const hd_ynode *root, const char *file, const char *default_name,
                      hd_model *m, char *err, size_t errlen) {
   static const char *const keys[] = {"name", "title", "simulation", "environment", "waves",
-                                     "bodies", "joints", "outputs", NULL};
+                                     "bodies", "joints", "mooring", "outputs", NULL};
   sc c = {file ? file : "<scene>", err, errlen, NULL};
   int rc;
   if (!root || !m) {
@@ -1032,6 +1093,7 @@ int hd_scene_compile(const hd_ynode *root, const char *file, const char *default
     return rc;
   c.bodies = hd_ynode_get(root, "bodies");
   if ((rc = compile_platform(&c, root, m)) || (rc = compile_joints(&c, root, m)) ||
+      (rc = compile_mooring(&c, root, m)) ||
       (rc = check_trees(&c, m)) || (rc = compile_outputs(&c, root, m)))
     return rc;
   return 0;

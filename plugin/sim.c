@@ -12,6 +12,7 @@
 #include "hydro/excitation.h"
 #include "hydro/linear_hydro.h"
 #include "hydro/mean_drift.h"
+#include "mooring/quasi_static.h"
 #include "hydro/radiation.h"
 #include "plugin/builtin_forces.h"
 #include "plugin/sim_internal.h"
@@ -170,6 +171,8 @@ hd_sim *hd_sim_create(const hd_model *m, char *err, size_t errlen) {
   if (!rc && exc) rc = module_add(s, &hd_excitation_ops, NULL, 0);
   if (!rc && drag) rc = module_add(s, &hd_drag_ops, NULL, 0);
   if (!rc && drift) rc = module_add(s, &hd_mean_drift_ops, NULL, 0);
+  if (!rc && m->nline > 0) rc = module_add(s, &hd_mooring_qs_ops, NULL, 1);
+  if (!rc && m->nline > 0) rc = hd_mooring_check(m, s->bs, s->errmsg, sizeof s->errmsg);
   if (!rc) rc = module_add(s, &hd_command_ops, s->cmd, 1);
   if (rc) {
     set_err(err, errlen, s->errmsg);

@@ -68,6 +68,14 @@ typedef struct hd_force_ops {
   /* Forget all history, as after create (hd_sim_reset); may be NULL. */
   void (*reset)(void *self);
 
+  /* Extra scalar channels the module publishes besides its wrenches (e.g. a
+   * mooring line's tensions); all three NULL when none. channel_info fills
+   * name (< HD_NAME_MAX), unit (< 16) and description (< 128) of channel i;
+   * channel_value is its value in that unit for the given state (pure). */
+  int (*nchannel)(const void *self, const hd_model *m);
+  void (*channel_info)(const void *self, const hd_model *m, int i, char *name, char *unit, char *desc);
+  double (*channel_value)(const void *self, const hd_model *m, double t, const hd_body_state *bodies, int i);
+
   /* Free the instance (may be NULL). Accepts self == NULL. */
   void (*destroy)(void *self);
 } hd_force_ops;

@@ -127,6 +127,21 @@ typedef struct hd_output_def {
   char file[HD_PATH_MAX];   /* base name without extension; "" = scene name */
 } hd_output_def;
 
+/* One quasi-static mooring line (mooring: block): from a fixed anchor to a
+ * fairlead point on a body, an elastic catenary in its vertical plane. */
+typedef struct hd_line_def {
+  char name[HD_NAME_MAX];
+  int body;               /* body of the fairlead */
+  double fairlead[3];     /* m, undisplaced frame (body-fixed) */
+  double anchor[3];       /* m, inertial */
+  double length;          /* m, unstretched, > 0 */
+  double diameter;        /* m, volume-equivalent, for buoyancy */
+  double mass_per_length; /* kg/m, in air */
+  double EA;              /* N, > 0 */
+  double friction;        /* -, seabed friction coefficient, >= 0 */
+  int anchor_on_seabed;   /* 1 when the anchor lies at the water depth */
+} hd_line_def;
+
 typedef struct hd_model {
   char scene_path[HD_PATH_MAX];  /* file the model came from ("" if built in memory) */
   char name[HD_NAME_MAX];        /* scene name: file stem unless the scene sets one */
@@ -156,6 +171,9 @@ typedef struct hd_model {
   int ndb;                       /* BEM databases loaded (owned), one per distinct file */
   struct hd_hydro_db **dbs;
   char **db_path;                /* the file each was loaded from */
+
+  int nline;                     /* mooring lines */
+  hd_line_def *line;
 
   struct hd_waves *waves;        /* incident waves (owned), NULL for still water */
   int nprobe;                    /* wave elevation probes */

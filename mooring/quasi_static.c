@@ -1,0 +1,159 @@
+/* Quasi-static mooring force module (quasi_static.h). */
+#include "mooring/quasi_static.h"
+
+#include <hydrode/hd_error.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bodies/spatial.h"
+#include "mooring/catenary.h"
+
+typedef struct moor {
+  int n;
+  hd_catenary_line *cat;  /* per line */
+  double *guess;          /* per line: H, V at the last committed state (warm start) */
+} moor;
+
+/* The line's plane: horizontal unit vector e from anchor to fairlead, and
+ * the fairlead's position (xf, zf) in it. */
+static void geometry(const hd_line_def *l, const hd_body_state *s, double pf[3], double e[2], double *xf,
+                     double *zf) {
+  hd_body_state_point(s, l->fairlead, pf);
+  double dx = pf[0] - l->anchor[0], dy = pf[1] - l->anchor[1];
+  *xf = hypot(dx, dy);
+  *zf = pf[2] - l->anchor[2];
+  e[0] = *xf > 0 ? dx / *xf : 1.0;
+  e[1] = *xf > 0 ? dy / *xf : 0.0;
+}
+
+/* Solve line k at the given state; H, V start from the committed guess. */
+static int solve(const moor *q, const hd_model *m, int k, const hd_body_state *bodies, double pf[3], double e[2],
+                 double *H, double *V, hd_catenary_info *info) {
+  const hd_line_def *l = &m->line[k];
+  double xf, zf;
+  geometry(l, &bodies[l->body], pf, e, &xf, &zf);
+  *H = q->guess[2 * k];
+  *V = q->guess[2 * k + 1];
+  char err[256];
+  return hd_catenary_solve(&q->cat[k], xf, zf, H, V, info, err, sizeof err);
+}
+
+static void moor_destroy(void *self) {
+  moor *q = self;
+  if (!q) return;
+  free(q->cat);
+  free(q->guess);
+  free(q);
+}
+
+static int moor_create(const hd_model *m, void *user, void **self, char *err, size_t n) {
+  moor *q = calloc(1, sizeof *q);
+  if (!q) return HD_ENOMEM;
+  q->n = m->nline;
+  q->cat = calloc((size_t)(q->n > 0 ? q->n : 1), sizeof(hd_catenary_line));
+  q->guess = calloc((size_t)(q->n > 0 ? q->n : 1) * 2, sizeof(double));
+  if (!q->cat || !q->guess) {
+    moor_destroy(q);
+    return HD_ENOMEM;
+  }
+  for (int k = 0; k < q->n; k++) {
+    const hd_line_def *l = &m->line[k];
+    hd_catenary_line *c = &q->cat[k];
+    c->L = l->length;
+    c->EA = l->EA;
+    c->cb = l->friction;
+    c->anchor_on_seabed = l->anchor_on_seabed;
+    /* Apparent weight in water per unstretched length. */
+    c->w = (l->mass_per_length - m->rho * HD_PI * l->diameter * l->diameter / 4) * m->g;
+  }
+  *self = q;
+  return 0;
+}
+
+static int moor_compute(const void *self, const hd_model *m, double t, const hd_body_state *bodies,
+                        const double *x, double *wrench) {
+  const moor *q = self;
+  int rc = 0;
+  for (int k = 0; k < q->n; k++) {
+    double pf[3], e[2], H, V;
+    if (solve(q, m, k, bodies, pf, e, &H, &V, NULL)) {
+      rc = -1; /* the sim names the module and the time */
+      continue;
+    }
+    /* The line pulls its fairlead towards the anchor and down. */
+    const hd_body_state *s = &bodies[m->line[k].body];
+    double f[3] = {-H * e[0], -H * e[1], -V}, r[3] = {pf[0] - s->com[0], pf[1] - s->com[1], pf[2] - s->com[2]}, mo[3];
+    hd_cross(r, f, mo);
+    for (int i = 0; i < 3; i++) {
+      wrench[6 * m->line[k].body + i] += f[i];
+      wrench[6 * m->line[k].body + 3 + i] += mo[i];
+    }
+  }
+  return rc;
+}
+
+static void moor_advance(void *self, const hd_model *m, double t, const hd_body_state *bodies, const double *x) {
+  moor *q = self;
+  for (int k = 0; k < q->n; k++) {
+    double pf[3], e[2], H, V;
+    if (solve(q, m, k, bodies, pf, e, &H, &V, NULL) == 0) {
+      q->guess[2 * k] = H;
+      q->guess[2 * k + 1] = V;
+    }
+  }
+}
+
+static void moor_reset(void *self) {
+  moor *q = self;
+  memset(q->guess, 0, sizeof(double) * 2 * (size_t)(q->n > 0 ? q->n : 1));
+}
+
+static int moor_nchannel(const void *self, const hd_model *m) { return 2 * m->nline; }
+
+static void moor_channel_info(const void *self, const hd_model *m, int i, char *name, char *unit, char *desc) {
+  int k = i / 2, anchor = i % 2;
+  snprintf(name, HD_NAME_MAX, "%s%d", anchor ? "AnchTen" : "FairTen", k + 1);
+  snprintf(unit, 16, "N");
+  snprintf(desc, 128, "tension of mooring line '%s' at its %s", m->line[k].name, anchor ? "anchor" : "fairlead");
+}
+
+static double moor_channel_value(const void *self, const hd_model *m, double t, const hd_body_state *bodies, int i) {
+  const moor *q = self;
+  int k = i / 2;
+  double pf[3], e[2], H, V;
+  hd_catenary_info info;
+  if (solve(q, m, k, bodies, pf, e, &H, &V, &info)) return NAN;
+  return i % 2 ? hypot(info.H_a, info.V_a) : hypot(H, V);
+}
+
+int hd_mooring_check(const hd_model *m, const hd_body_state *bodies, char *err, size_t errlen) {
+  for (int k = 0; k < m->nline; k++) {
+    const hd_line_def *l = &m->line[k];
+    hd_catenary_line c = {l->length, (l->mass_per_length - m->rho * HD_PI * l->diameter * l->diameter / 4) * m->g,
+                          l->EA, l->friction, l->anchor_on_seabed};
+    double pf[3], e[2], xf, zf, H = 0, V = 0;
+    char msg[256] = "";
+    geometry(l, &bodies[l->body], pf, e, &xf, &zf);
+    int rc = hd_catenary_solve(&c, xf, zf, &H, &V, NULL, msg, sizeof msg);
+    if (rc) {
+      snprintf(err, errlen, "mooring line '%s': %s", l->name, msg);
+      return rc < 0 ? rc : HD_EINVAL;
+    }
+  }
+  return HD_OK;
+}
+
+const hd_force_ops hd_mooring_qs_ops = {
+    .name = "Moor",
+    .description = "quasi-static mooring",
+    .create = moor_create,
+    .compute = moor_compute,
+    .advance = moor_advance,
+    .reset = moor_reset,
+    .destroy = moor_destroy,
+    .nchannel = moor_nchannel,
+    .channel_info = moor_channel_info,
+    .channel_value = moor_channel_value,
+};
