@@ -1,6 +1,8 @@
 /* Frequency-domain model of a floating rigid cluster (frequency_domain.h). */
 #include "hydro/frequency_domain.h"
 
+#include "mooring/quasi_static.h"
+
 #include <hydrode/hd_error.h>
 #include <lapacke.h>
 #include <math.h>
@@ -143,6 +145,37 @@ static void add_transferred(const double X[36], const double d[3], double out[36
   for (int k = 0; k < 36; k++) out[k] += T[k];
 }
 
+/* The linearised stiffness of the mooring lines on the cluster of entry h,
+ * at the undisplaced pose, about p (mooring/quasi_static.h). */
+static int add_mooring_stiffness(const hd_model *m, int h, const double p[3], double C[36]) {
+  hd_clusters cl;
+  int rc = hd_clusters_build(m, HD_GROUP_FIXED, &cl);
+  if (rc) return rc;
+  hd_body_state *bs = calloc((size_t)m->nbody, sizeof *bs);
+  int *on = calloc((size_t)m->nbody, sizeof *on);
+  if (!bs || !on) {
+    free(bs);
+    free(on);
+    hd_clusters_free(&cl);
+    return HD_ENOMEM;
+  }
+  for (int b = 0; b < m->nbody; b++) {
+    bs[b].quat[0] = 1;
+    bs[b].R[0] = bs[b].R[4] = bs[b].R[8] = 1;
+    memcpy(bs[b].com, m->body[b].com, sizeof bs[b].com);
+    on[b] = cl.cluster_of[b] == cl.cluster_of[m->hydro_body[h]];
+  }
+  double K[36];
+  char err[256];
+  rc = hd_mooring_stiffness(m, bs, on, p, K, err, sizeof err);
+  if (!rc)
+    for (int k = 0; k < 36; k++) C[k] += K[k];
+  free(bs);
+  free(on);
+  hd_clusters_free(&cl);
+  return rc;
+}
+
 int hd_fd_system(const hd_model *m, int hydro, double w, double M[36], double A[36], double B[36],
                  double C[36]) {
   fd_body fb;
@@ -187,6 +220,7 @@ int hd_fd_system(const hd_model *m, int hydro, double w, double M[36], double A[
     add_transferred(hy->C, d, Co);
     add_force_stiffness(hy->F0, d, Co);
   }
+  if (m->nline > 0 && (rc = add_mooring_stiffness(m, hydro, p, Co))) return rc;
   if (M) memcpy(M, Mo, sizeof Mo);
   if (A) memcpy(A, Ao, sizeof Ao);
   if (B) memcpy(B, Bo, sizeof Bo);

@@ -23,7 +23,9 @@
  *        composite CM and each entry's constant force F0 at its reference
  *        point: C[3+i][3+j] -= (S(F) S(e))_ij, e = point - p, S(a) b = a x b;
  *        for the weight alone C44 += -m g z, C55 += -m g z, C46 += m g x,
- *        C56 += m g y with (x, y, z) = x_G - p.
+ *        C56 += m g y with (x, y, z) = x_G - p; plus the linearised stiffness of
+ *        the mooring lines on the cluster at the undisplaced pose
+ *        (hd_mooring_stiffness).
  * Every hydro entry of the cluster contributes, its matrices transferred to
  * p (T^T X T). Quadratic damping (nonlinear) is left out.
  *

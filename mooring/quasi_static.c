@@ -157,3 +157,57 @@ const hd_force_ops hd_mooring_qs_ops = {
     .channel_info = moor_channel_info,
     .channel_value = moor_channel_value,
 };
+
+static void skew3(const double a[3], double S[9]) {
+  S[0] = 0, S[1] = -a[2], S[2] = a[1];
+  S[3] = a[2], S[4] = 0, S[5] = -a[0];
+  S[6] = -a[1], S[7] = a[0], S[8] = 0;
+}
+
+int hd_mooring_stiffness(const hd_model *m, const hd_body_state *bodies, const int *on_body, const double O[3],
+                         double C[36], char *err, size_t errlen) {
+  memset(C, 0, 36 * sizeof(double));
+  for (int k = 0; k < m->nline; k++) {
+    const hd_line_def *l = &m->line[k];
+    if (!on_body[l->body]) continue;
+    hd_catenary_line c = {l->length, (l->mass_per_length - m->rho * HD_PI * l->diameter * l->diameter / 4) * m->g,
+                          l->EA, l->friction, l->anchor_on_seabed};
+    double pf[3], e[2], xf, zf, H = 0, V = 0, K[4];
+    char msg[256] = "";
+    geometry(l, &bodies[l->body], pf, e, &xf, &zf);
+    int rc = hd_catenary_solve(&c, xf, zf, &H, &V, NULL, msg, sizeof msg);
+    if (!rc) rc = hd_catenary_stiffness(&c, H, V, K);
+    if (rc) {
+      snprintf(err, errlen, "mooring line '%s': %s", l->name, msg[0] ? msg : "no tangent stiffness");
+      return rc < 0 ? rc : HD_EINVAL;
+    }
+    /* J = dF/dp of the force on the fairlead F = -H e - V z:
+     * J_xy,xy = -K00 e e^T - (H/xf)(I - e e^T), J_xy,z = -K01 e,
+     * J_z,xy = -K10 e^T, J_z,z = -K11 (the line plane turns with p). */
+    double J[9] = {0}, hx = xf > 0 ? H / xf : 0;
+    for (int i = 0; i < 2; i++) {
+      for (int j = 0; j < 2; j++) J[3 * i + j] = -K[0] * e[i] * e[j] - hx * ((i == j) - e[i] * e[j]);
+      J[3 * i + 2] = -K[1] * e[i];
+      J[6 + i] = -K[2] * e[i];
+    }
+    J[8] = -K[3];
+    /* The fairlead moves by dx + dtheta x r (r = p - O): dF = J (dx - S(r) dtheta);
+     * the moment about the displaced O gains S(F) S(r) dtheta + S(r) dF. */
+    double r[3] = {pf[0] - O[0], pf[1] - O[1], pf[2] - O[2]}, F[3] = {-H * e[0], -H * e[1], -V};
+    double Sr[9], SF[9], JSr[9], SrJ[9], SrJSr[9], SFSr[9];
+    skew3(r, Sr);
+    skew3(F, SF);
+    hd_mat3_mul(J, Sr, JSr);
+    hd_mat3_mul(Sr, J, SrJ);
+    hd_mat3_mul(SrJ, Sr, SrJSr);
+    hd_mat3_mul(SF, Sr, SFSr);
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++) {
+        C[6 * i + j] -= J[3 * i + j];
+        C[6 * i + 3 + j] += JSr[3 * i + j];
+        C[6 * (3 + i) + j] -= SrJ[3 * i + j];
+        C[6 * (3 + i) + 3 + j] += SrJSr[3 * i + j] - SFSr[3 * i + j];
+      }
+  }
+  return HD_OK;
+}

@@ -16,3 +16,13 @@ extern const hd_force_ops hd_mooring_qs_ops;
 int hd_mooring_check(const hd_model *m, const hd_body_state *bodies, char *err, size_t errlen);
 
 #endif
+
+/* Linearised stiffness of the mooring lines attached to the bodies flagged
+ * in on_body[nbody] (a rigid group moving together), at the given states:
+ * C = -dW/d(dx, dtheta), 6x6 row-major, W the lines' wrench about point O
+ * (inertial), (dx, dtheta) a small translation of the group and rotation
+ * about O. Analytic, from each line's catenary tangent stiffness plus the
+ * geometric terms of the turning line plane and of the lever arm (derivation
+ * in docs/theory/mooring.md). Lines that cannot be solved: HD_EINVAL, named. */
+int hd_mooring_stiffness(const hd_model *m, const hd_body_state *bodies, const int *on_body, const double O[3],
+                         double C[36], char *err, size_t errlen);

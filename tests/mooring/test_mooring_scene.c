@@ -9,6 +9,8 @@
 #include <stddef.h>
 #include <cmocka.h>
 
+#include "mooring/catenary.h"
+#include "mooring/quasi_static.h"
 #include "test_util.h"
 
 static char scene_text[16384];
@@ -117,11 +119,75 @@ static void test_bad_lines(void **state) {
   assert_non_null(strstr(err, "mooring.lines[0].length"));
 }
 
+/* Mooring wrench about the displaced origin for the barge translated by t
+ * and rotated by the rotation vector th, computed here from the catenary
+ * solver alone (independent of the force module and its stiffness). */
+static void wrench_at_pose(const hd_model *m, const double t[3], const double th[3], double W[6]) {
+  double ang = sqrt(th[0] * th[0] + th[1] * th[1] + th[2] * th[2]), R[9];
+  double kx = ang > 0 ? th[0] / ang : 0, ky = ang > 0 ? th[1] / ang : 0, kz = ang > 0 ? th[2] / ang : 0;
+  double c = cos(ang), sn = sin(ang), v = 1 - c; /* Rodrigues */
+  double Rr[9] = {c + kx * kx * v, kx * ky * v - kz * sn, kx * kz * v + ky * sn, ky * kx * v + kz * sn, c + ky * ky * v,
+                  ky * kz * v - kx * sn, kz * kx * v - ky * sn, kz * ky * v + kx * sn, c + kz * kz * v};
+  memcpy(R, Rr, sizeof R);
+  memset(W, 0, 6 * sizeof(double));
+  for (int k = 0; k < m->nline; k++) {
+    const hd_line_def *l = &m->line[k];
+    double p[3];
+    for (int i = 0; i < 3; i++) p[i] = R[3 * i] * l->fairlead[0] + R[3 * i + 1] * l->fairlead[1] + R[3 * i + 2] * l->fairlead[2] + t[i];
+    double dx = p[0] - l->anchor[0], dy = p[1] - l->anchor[1], xf = hypot(dx, dy), zf = p[2] - l->anchor[2];
+    hd_catenary_line cl = {l->length, (l->mass_per_length - m->rho * M_PI * l->diameter * l->diameter / 4) * m->g,
+                           l->EA, l->friction, l->anchor_on_seabed};
+    double H = 0, V = 0;
+    char err[256];
+    assert_int_equal(hd_catenary_solve(&cl, xf, zf, &H, &V, NULL, err, sizeof err), 0);
+    double F[3] = {-H * dx / xf, -H * dy / xf, -V}, r[3] = {p[0] - t[0], p[1] - t[1], p[2] - t[2]};
+    W[0] += F[0], W[1] += F[1], W[2] += F[2];
+    W[3] += r[1] * F[2] - r[2] * F[1];
+    W[4] += r[2] * F[0] - r[0] * F[2];
+    W[5] += r[0] * F[1] - r[1] * F[0];
+  }
+}
+
+/* Done-when 2: the analytic linearised 6x6 stiffness against central
+ * differences of the wrench (steps 1 mm and 1e-5 rad). */
+static void test_stiffness(void **state) {
+  char err[512];
+  hd_model *m = load(iti_scene(473.312, 0, 0), err, sizeof err);
+  if (!m) fail_msg("%s", err);
+  hd_sim *s = tu_sim(m);
+  int on[1] = {1};
+  double O[3] = {0, 0, 0}, C[36];
+  assert_int_equal(hd_mooring_stiffness(m, hd_sim_body_state(s, 0), on, O, C, err, sizeof err), 0);
+  double big = 0;
+  for (int k = 0; k < 36; k++) big = fmax(big, fabs(C[k]));
+  double worst = 0;
+  for (int j = 0; j < 6; j++) {
+    double h = j < 3 ? 1e-3 : 1e-5, tp[3] = {0}, tm[3] = {0}, ap[3] = {0}, am[3] = {0}, Wp[6], Wm[6];
+    if (j < 3) tp[j] = h, tm[j] = -h;
+    else ap[j - 3] = h, am[j - 3] = -h;
+    wrench_at_pose(m, tp, ap, Wp);
+    wrench_at_pose(m, tm, am, Wm);
+    for (int i = 0; i < 6; i++) {
+      double fd = -(Wp[i] - Wm[i]) / (2 * h), an = C[6 * i + j];
+      /* Entries that matter: relative to themselves; tiny ones to the block's scale. */
+      double scale = fmax(fabs(an), 1e-6 * big);
+      worst = fmax(worst, fabs(fd - an) / scale);
+      if (fabs(an) > 1e-6 * big && fabs(fd - an) > 5e-3 * fabs(an))
+        fail_msg("C[%d][%d]: analytic %.6e, central differences %.6e", i + 1, j + 1, an, fd);
+    }
+  }
+  printf("mooring stiffness: C11 %.4e N/m, C33 %.4e N/m, C55 %.4e N m/rad, C66 %.4e N m/rad; worst relative "
+         "difference from central differences %.2e\n", C[0], C[14], C[28], C[35], worst);
+  hd_sim_destroy(s);
+  hd_model_free(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_iti_static_tensions),
       cmocka_unit_test(test_surge_curve),
       cmocka_unit_test(test_bad_lines),
+      cmocka_unit_test(test_stiffness),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
