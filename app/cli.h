@@ -32,6 +32,7 @@ int app_run(const app_args *a);
  * name); each returns an APP_EXIT_* code. */
 int app_cmd_decay(int argc, char **argv);      /* app/cmd_decay.c */
 int app_cmd_hydro_info(int argc, char **argv); /* app/cmd_hydro_info.c */
+int app_cmd_equilibrium(int argc, char **argv); /* app/cmd_equilibrium.c */
 int app_cmd_rao(int argc, char **argv);        /* app/cmd_rao.c */
 
 #endif

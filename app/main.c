@@ -20,6 +20,7 @@ static void usage(FILE *f) {
           "  channels SCENE  list every output channel: index, name, unit, description\n"
           "  decay FILE.out --channel NAME [--json] [--k K --m M]\n"
           "                  natural period, log decrement and damping ratio of a free decay\n"
+          "  equilibrium SCENE [--json]  static equilibrium: offsets, mooring tensions, residual\n"
           "  hydro-info ROOT [--rho R] [--g G] [--ulen L] [--json] [--radiation]\n"
           "                  sanity report of a WAMIT database (ROOT.1, .3, .hst)\n"
           "  rao SCENE [--frequency-domain] [--periods LIST] [--heading DEG] [--json] [-o FILE.csv]\n"
@@ -183,6 +184,7 @@ int main(int argc, char **argv) {
   }
   if (strcmp(argv[1], "decay") == 0) return app_cmd_decay(argc - 1, argv + 1);
   if (strcmp(argv[1], "hydro-info") == 0) return app_cmd_hydro_info(argc - 1, argv + 1);
+  if (strcmp(argv[1], "equilibrium") == 0) return app_cmd_equilibrium(argc - 1, argv + 1);
   if (strcmp(argv[1], "rao") == 0) return app_cmd_rao(argc - 1, argv + 1);
   int is_run = strcmp(argv[1], "run") == 0;
   int (*cmd)(const app_args *) = is_run ? app_run

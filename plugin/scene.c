@@ -357,7 +357,7 @@ static int get_matrix6(const sc *c, const hd_ynode *map, const char *path, const
 
 static int compile_simulation(const sc *c, const hd_ynode *root, hd_model *m) {
   static const char *const keys[] = {"dt", "duration", "formulation", "platform",
-                                     "added_mass_probe_angle", "fixed_joints", NULL};
+                                     "added_mass_probe_angle", "fixed_joints", "start", NULL};
   const hd_ynode *s = hd_ynode_get(root, "simulation");
   const char *p = "simulation";
   double probe = 0.2;
@@ -372,10 +372,13 @@ static int compile_simulation(const sc *c, const hd_ynode *root, hd_model *m) {
   /* Listed in hd_formulation and hd_fixed_joints order. */
   static const char *const forms[] = {"multibody", "single-body", NULL};
   static const char *const fixed[] = {"weld", "constraint", NULL};
-  int form = HD_MULTIBODY, fmode = HD_FIXED_WELD;
+  static const char *const starts[] = {"initial", "equilibrium", NULL};
+  int form = HD_MULTIBODY, fmode = HD_FIXED_WELD, start = 0;
   if ((rc = get_choice(c, s, p, "formulation", forms, "multibody or single-body", &form)) ||
-      (rc = get_choice(c, s, p, "fixed_joints", fixed, "weld or constraint", &fmode)))
+      (rc = get_choice(c, s, p, "fixed_joints", fixed, "weld or constraint", &fmode)) ||
+      (rc = get_choice(c, s, p, "start", starts, "initial or equilibrium", &start)))
     return rc;
+  m->start_at_equilibrium = start;
   m->formulation = (hd_formulation)form;
   m->fixed_joints = (hd_fixed_joints)fmode;
   return 0;

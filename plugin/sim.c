@@ -126,6 +126,7 @@ hd_sim *hd_sim_create(const hd_model *m, char *err, size_t errlen) {
   s->bs = calloc(nb, sizeof(hd_body_state));
   s->bs_prev = calloc(nb, sizeof(hd_body_state));
   s->bs0 = calloc(nb, sizeof(hd_body_state));
+  s->eq_disp = calloc(nb * 6, sizeof(double));
   s->bs_tmp = calloc(nb, sizeof(hd_body_state));
   s->acc = calloc(nb * 6, sizeof(double));
   s->wrench_sum = calloc(nb * 6, sizeof(double));
@@ -140,7 +141,7 @@ hd_sim *hd_sim_create(const hd_model *m, char *err, size_t errlen) {
   s->wrench_added = calloc(nb * 6, sizeof(double));
   s->wrench_total = calloc(nb * 6, sizeof(double));
   s->cmd = calloc(nb * 6, sizeof(double));
-  if (!s->bs || !s->bs_prev || !s->bs0 || !s->bs_tmp || !s->acc || !s->wrench_sum || !s->wrench_scratch || !s->wrench_kick || !s->vhalf || !s->vsync || !s->ibacc || !s->ibacc_prev || !s->added_prev || !s->added_out ||
+  if (!s->bs || !s->bs_prev || !s->bs0 || !s->eq_disp || !s->bs_tmp || !s->acc || !s->wrench_sum || !s->wrench_scratch || !s->wrench_kick || !s->vhalf || !s->vsync || !s->ibacc || !s->ibacc_prev || !s->added_prev || !s->added_out ||
       !s->wrench_added || !s->wrench_total || !s->cmd) {
     set_err(err, errlen, "out of memory");
     hd_sim_destroy(s);
@@ -183,6 +184,11 @@ hd_sim *hd_sim_create(const hd_model *m, char *err, size_t errlen) {
     hd_sim_destroy(s);
     return NULL;
   }
+  if (m->start_at_equilibrium && hd_sim_equilibrium(s, NULL)) {
+    set_err(err, errlen, s->errmsg);
+    hd_sim_destroy(s);
+    return NULL;
+  }
   return s;
 }
 
@@ -194,6 +200,7 @@ void hd_sim_destroy(hd_sim *s) {
   free(s->bs);
   free(s->bs_prev);
   free(s->bs0);
+  free(s->eq_disp);
   free(s->bs_tmp);
   free(s->acc);
   free(s->wrench_sum);

@@ -35,6 +35,7 @@ struct hd_sim {
   hd_body_state *bs;       /* current kinematics per body */
   hd_body_state *bs_prev;  /* at the start of the last step */
   hd_body_state *bs0;      /* initial state */
+  double *eq_disp;         /* 6 per body: equilibrium displacement of its tree (first member), zeros if none */
   hd_body_state *bs_tmp;   /* scratch (interpolated kinematics) */
   double *acc;             /* 6 per body: acceleration of the frame origin, inertial */
 

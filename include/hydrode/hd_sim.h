@@ -42,6 +42,23 @@ int hd_sim_step(hd_sim *sim);
 /* Message of the last failure ("" if none). */
 const char *hd_sim_last_error(const hd_sim *sim);
 
+typedef struct hd_equilibrium_info {
+  int iterations;   /* Newton iterations (the most any body needed) */
+  double residual;  /* N: largest remaining static force (moments over the body's size) */
+} hd_equilibrium_info;
+
+/* Static equilibrium: find the pose of every free joint tree (held rigid) at
+ * which gravity, the linear hydro terms, the mooring, the commanded wrench,
+ * the mean drift and a still-water current's drag balance; make it the
+ * initial state, with the scene's initial displacement (and velocity) added
+ * DOF by DOF on top, and reset the sim there. 0 or HD_ENUMERIC (no
+ * convergence; message names the body). */
+int hd_sim_equilibrium(hd_sim *sim, hd_equilibrium_info *info);
+
+/* The equilibrium displacement found for body b's tree (surge, sway, heave
+ * m; roll, pitch, yaw rad), zeros before hd_sim_equilibrium. */
+int hd_sim_equilibrium_displacement(const hd_sim *sim, int body, double disp[6]);
+
 /* Add a user force module (before the first step, or after a reset). `user`
  * is passed to ops->create. Its wrench is published as channels like the
  * built-ins. Returns 0 or HD_E... (message in hd_sim_last_error). */

@@ -1,0 +1,88 @@
+/* Static equilibrium (hd_sim_equilibrium, `simulation.start: equilibrium`).
+ * Independent answers: the heave offset (F0 - m g) / C33 of a linear box;
+ * and, for the shipped moored barge + turbine, that a 600 s run started at
+ * the equilibrium with no waves stays there (Done-when 4 of the mooring
+ * issue: < 1 mm and < 0.001 deg), the solve taking <= 20 iterations. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+#include <stdlib.h>
+
+#include "test_cli_util.h"
+#include "test_util.h"
+
+static void test_linear_box(void **state) {
+  double m = 1e5, g = 9.80665, C33 = 2e6, F0 = 1.1e6;
+  hd_model *md = tu_model(
+      "simulation: {dt: 0.01, duration: 1, start: equilibrium}\n"
+      "environment: {g: %.17g}\n"
+      "bodies:\n"
+      "  - {name: box, mass: %g, inertia: [1e6, 1e6, 1e6], initial_displacement: [0, 0, 0.25, 0, 0, 0],\n"
+      "     hydro: {stiffness: [0, 0, %g, 1e8, 1e8, 0], constant_force: [0, 0, %g, 0, 0, 0]}}\n",
+      g, m, C33, F0);
+  hd_sim *s = tu_sim(md);
+  double eq[6], q[6], z = (F0 - m * g) / C33;
+  hd_sim_equilibrium_displacement(s, 0, eq);
+  hd_sim_body_displacement(s, 0, q);
+  printf("box: equilibrium heave %.9f m (expected %.9f), initial heave %.9f (= equilibrium + 0.25)\n", eq[2], z, q[2]);
+  assert_true(fabs(eq[2] - z) < 1e-9);
+  assert_true(fabs(q[2] - (z + 0.25)) < 1e-9);
+  hd_sim_destroy(s);
+  hd_model_free(md);
+}
+
+static void test_moored_barge_stays(void **state) {
+  char path[1024], err[512];
+  snprintf(path, sizeof path, "%s/iti_barge_moored_pitch_decay.yaml", HD_SHIPPED_SCENES);
+  const char *ov[] = {"bodies[0].initial_displacement=[0, 0, 0, 0, 0, 0]", "simulation.start=initial",
+                      "simulation.duration=600"};
+  hd_model *m = hd_model_load(path, ov, 3, err, sizeof err);
+  if (!m) fail_msg("%s", err);
+  hd_sim *s = tu_sim(m);
+  hd_equilibrium_info info;
+  assert_int_equal(hd_sim_equilibrium(s, &info), 0);
+  double eq[6];
+  hd_sim_equilibrium_displacement(s, 0, eq);
+  printf("moored barge + turbine: equilibrium in %d iterations (residual %.2e N): surge %.5f m, heave %.5f m, "
+         "pitch %.6f deg\n", info.iterations, info.residual, eq[0], eq[2], eq[4] * 180 / M_PI);
+  assert_true(info.iterations <= 20);
+  double dmax = 0, amax = 0;
+  long steps = lround(m->duration / m->dt);
+  for (long k = 0; k < steps; k++) {
+    assert_int_equal(hd_sim_step(s), 0);
+    double q[6];
+    hd_sim_body_displacement(s, 0, q);
+    for (int i = 0; i < 3; i++) dmax = fmax(dmax, fabs(q[i] - eq[i]));
+    for (int i = 3; i < 6; i++) amax = fmax(amax, fabs(q[i] - eq[i]) * 180 / M_PI);
+  }
+  printf("600 s from equilibrium, no waves: largest motion %.3e m, %.3e deg\n", dmax, amax);
+  assert_true(dmax < 1e-3);
+  assert_true(amax < 1e-3);
+  hd_sim_destroy(s);
+  hd_model_free(m);
+}
+
+/* `hydrode equilibrium --json`: keys are channel names in output units. */
+static void test_cli(void **state) {
+  char dir[512], args[1024];
+  snprintf(dir, sizeof dir, "%s/test_equilibrium_XXXXXX", HD_BUILD_DIR);
+  assert_non_null(mkdtemp(dir));
+  snprintf(args, sizeof args, "equilibrium '%s/iti_barge_moored_pitch_decay.yaml' --json", HD_SHIPPED_SCENES);
+  cli_result r = run_cli(dir, args);
+  printf("%.300s...\n", r.out);
+  assert_int_equal(r.code, 0);
+  assert_non_null(strstr(r.out, "\"PtfmHeave\": -0.127"));
+  assert_non_null(strstr(r.out, "\"FairTen8\": "));
+  assert_non_null(strstr(r.out, "\"iterations\": "));
+  result_free(&r);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_linear_box),
+      cmocka_unit_test(test_moored_barge_stays),
+      cmocka_unit_test(test_cli),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
