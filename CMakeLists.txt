@@ -47,6 +47,7 @@ set(HD_SOURCES
   hydro/wamit_drift.c
   hydro/mean_drift.c
   mooring/catenary.c
+  mooring/lumped.c
   mooring/quasi_static.c
   plugin/builtin_forces.c
 )
