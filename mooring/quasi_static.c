@@ -8,12 +8,23 @@
 #include <string.h>
 
 #include "bodies/spatial.h"
+#include "bodies/composite.h"
 #include "mooring/catenary.h"
+#include "mooring/lumped.h"
 
 typedef struct moor {
   int n;
   hd_catenary_line *cat;  /* per line */
   double *guess;          /* per line: H, V at the last committed state (warm start) */
+  /* Lumped-mass lines (NULL for catenary ones): their committed state is at
+   * tc with the fairlead at xc, vc; compute(t > tc) integrates a scratch
+   * copy from there (saving and restoring the nodes), advance commits. */
+  hd_lumped_line **dyn;
+  double *xc, *vc;        /* per line: fairlead position and velocity at tc */
+  double tc;
+  int started;
+  int nmax;               /* largest node count */
+  double *save_x, *save_v;/* node scratch, 3 nmax each */
 } moor;
 
 /* The line's plane: horizontal unit vector e from anchor to fairlead, and
@@ -43,9 +54,60 @@ static int solve(const moor *q, const hd_model *m, int k, const hd_body_state *b
 static void moor_destroy(void *self) {
   moor *q = self;
   if (!q) return;
+  for (int k = 0; q->dyn && k < q->n; k++) hd_lumped_destroy(q->dyn[k]);
+  free(q->dyn);
+  free(q->xc);
+  free(q->vc);
+  free(q->save_x);
+  free(q->save_v);
   free(q->cat);
   free(q->guess);
   free(q);
+}
+
+/* Build the lumped lines at the scene's initial fairlead positions. */
+static int make_dynamic(moor *q, const hd_model *m, char *err, size_t n) {
+  hd_body_state *bs = calloc((size_t)m->nbody, sizeof *bs);
+  if (!bs) return HD_ENOMEM;
+  int rc = hd_initial_states(m, bs);
+  for (int k = 0; !rc && k < q->n; k++) {
+    const hd_line_def *l = &m->line[k];
+    if (!l->lumped) continue;
+    hd_lumped_line_def d = hd_lumped_default();
+    d.name = l->name;
+    d.L = l->length;
+    d.N = l->segments;
+    d.d = l->diameter;
+    d.mu = l->mass_per_length;
+    d.EA = l->EA;
+    d.BA = l->BA;
+    d.Cdn = l->Cdn;
+    d.Cdt = l->Cdt;
+    d.Can = l->Can;
+    d.Cat = l->Cat;
+    d.rho = m->rho;
+    d.g = m->g;
+    d.depth = m->water_depth;
+    d.kb = l->seabed_k;
+    d.cb = l->seabed_c;
+    double pf[3];
+    hd_body_state_point(&bs[l->body], l->fairlead, pf);
+    q->dyn[k] = hd_lumped_create(&d, l->anchor, pf, err, n);
+    if (!q->dyn[k]) rc = HD_EINVAL;
+    else if (l->segments + 1 > q->nmax) q->nmax = l->segments + 1;
+  }
+  free(bs);
+  if (rc) return rc;
+  q->save_x = calloc((size_t)q->nmax * 3 + 3, sizeof(double));
+  q->save_v = calloc((size_t)q->nmax * 3 + 3, sizeof(double));
+  return q->save_x && q->save_v ? HD_OK : HD_ENOMEM;
+}
+
+/* Fairlead position and velocity of line k at the given states. */
+static void fairlead_motion(const hd_model *m, int k, const hd_body_state *bodies, double x[3], double v[3]) {
+  const hd_body_state *s = &bodies[m->line[k].body];
+  hd_body_state_point(s, m->line[k].fairlead, x);
+  hd_body_state_point_velocity(s, x, v);
 }
 
 static int moor_create(const hd_model *m, void *user, void **self, char *err, size_t n) {
@@ -55,6 +117,13 @@ static int moor_create(const hd_model *m, void *user, void **self, char *err, si
   q->cat = calloc((size_t)(q->n > 0 ? q->n : 1), sizeof(hd_catenary_line));
   q->guess = calloc((size_t)(q->n > 0 ? q->n : 1) * 2, sizeof(double));
   if (!q->cat || !q->guess) {
+    moor_destroy(q);
+    return HD_ENOMEM;
+  }
+  q->dyn = calloc((size_t)(q->n > 0 ? q->n : 1), sizeof *q->dyn);
+  q->xc = calloc((size_t)(q->n > 0 ? q->n : 1) * 3, sizeof(double));
+  q->vc = calloc((size_t)(q->n > 0 ? q->n : 1) * 3, sizeof(double));
+  if (!q->dyn || !q->xc || !q->vc) {
     moor_destroy(q);
     return HD_ENOMEM;
   }
@@ -68,8 +137,36 @@ static int moor_create(const hd_model *m, void *user, void **self, char *err, si
     /* Apparent weight in water per unstretched length. */
     c->w = (l->mass_per_length - m->rho * HD_PI * l->diameter * l->diameter / 4) * m->g;
   }
+  int rc = make_dynamic(q, m, err, n);
+  if (rc) {
+    moor_destroy(q);
+    return rc;
+  }
   *self = q;
   return 0;
+}
+
+/* Force of lumped line k on its fairlead at time t for the given states:
+ * before the first step (equilibrium, the initial row) the line is the
+ * catenary it was relaxed from; afterwards the committed line carried to t
+ * along the fairlead's motion, on a scratch copy. */
+static int dynamic_force(const moor *q, const hd_model *m, int k, double t, const hd_body_state *bodies, double F[3]) {
+  hd_lumped_line *l = q->dyn[k];
+  if (!q->started || t <= q->tc) {
+    hd_lumped_fairlead_force(l, F);
+    return 0;
+  }
+  int nn = m->line[k].segments + 1;
+  double x[3], v[3];
+  fairlead_motion(m, k, bodies, x, v);
+  hd_lumped_nodes(l, nn, q->save_x, q->save_v);
+  int rc = hd_lumped_advance(l, q->tc, t, q->xc + 3 * k, q->vc + 3 * k, x, v, F);
+  hd_lumped_set_nodes(l, nn, q->save_x, q->save_v);
+  /* The fairlead row is the line's own: put it back too by a zero-length
+   * advance at the committed fairlead. */
+  double Fc[3];
+  hd_lumped_advance(l, q->tc, q->tc, q->xc + 3 * k, q->vc + 3 * k, q->xc + 3 * k, q->vc + 3 * k, Fc);
+  return rc;
 }
 
 static int moor_compute(const void *self, const hd_model *m, double t, const hd_body_state *bodies,
@@ -77,14 +174,26 @@ static int moor_compute(const void *self, const hd_model *m, double t, const hd_
   const moor *q = self;
   int rc = 0;
   for (int k = 0; k < q->n; k++) {
-    double pf[3], e[2], H, V;
-    if (solve(q, m, k, bodies, pf, e, &H, &V, NULL)) {
-      rc = -1; /* the sim names the module and the time */
-      continue;
+    double pf[3], e[2], H, V, f[3];
+    if (q->dyn[k] && q->started) {
+      double v[3];
+      fairlead_motion(m, k, bodies, pf, v);
+      if (dynamic_force(q, m, k, t, bodies, f)) {
+        rc = -1;
+        continue;
+      }
+    } else {
+      if (solve(q, m, k, bodies, pf, e, &H, &V, NULL)) {
+        rc = -1; /* the sim names the module and the time */
+        continue;
+      }
+      /* The line pulls its fairlead towards the anchor and down. */
+      f[0] = -H * e[0];
+      f[1] = -H * e[1];
+      f[2] = -V;
     }
-    /* The line pulls its fairlead towards the anchor and down. */
     const hd_body_state *s = &bodies[m->line[k].body];
-    double f[3] = {-H * e[0], -H * e[1], -V}, r[3] = {pf[0] - s->com[0], pf[1] - s->com[1], pf[2] - s->com[2]}, mo[3];
+    double r[3] = {pf[0] - s->com[0], pf[1] - s->com[1], pf[2] - s->com[2]}, mo[3];
     hd_cross(r, f, mo);
     for (int i = 0; i < 3; i++) {
       wrench[6 * m->line[k].body + i] += f[i];
@@ -97,6 +206,29 @@ static int moor_compute(const void *self, const hd_model *m, double t, const hd_
 static void moor_advance(void *self, const hd_model *m, double t, const hd_body_state *bodies, const double *x) {
   moor *q = self;
   for (int k = 0; k < q->n; k++) {
+    if (!q->dyn[k]) continue;
+    double xf[3], vf[3], F[3];
+    fairlead_motion(m, k, bodies, xf, vf);
+    if (!q->started) {
+      /* First step: carry the relaxed line from where it was built to the
+       * fairlead's actual start (equilibrium may have moved it), at rest. */
+      double x0[3];
+      int nn = m->line[k].segments + 1;
+      hd_lumped_nodes(q->dyn[k], nn, q->save_x, NULL);
+      memcpy(x0, q->save_x + 3 * (nn - 1), sizeof x0);
+      double zero[3] = {0, 0, 0};
+      hd_lumped_advance(q->dyn[k], 0, 10, x0, zero, xf, zero, F);
+      hd_lumped_relax(q->dyn[k], 200, 1e-9, NULL);
+    } else if (t > q->tc) {
+      hd_lumped_advance(q->dyn[k], q->tc, t, q->xc + 3 * k, q->vc + 3 * k, xf, vf, F);
+    }
+    memcpy(q->xc + 3 * k, xf, sizeof xf);
+    memcpy(q->vc + 3 * k, vf, sizeof vf);
+  }
+  q->tc = t;
+  q->started = 1;
+  for (int k = 0; k < q->n; k++) {
+    if (q->dyn[k]) continue;
     double pf[3], e[2], H, V;
     if (solve(q, m, k, bodies, pf, e, &H, &V, NULL) == 0) {
       q->guess[2 * k] = H;
@@ -108,6 +240,9 @@ static void moor_advance(void *self, const hd_model *m, double t, const hd_body_
 static void moor_reset(void *self) {
   moor *q = self;
   memset(q->guess, 0, sizeof(double) * 2 * (size_t)(q->n > 0 ? q->n : 1));
+  /* The lumped lines are carried to the new start at the first step. */
+  q->started = 0;
+  q->tc = 0;
 }
 
 static int moor_nchannel(const void *self, const hd_model *m) { return 2 * m->nline; }
@@ -124,6 +259,12 @@ static double moor_channel_value(const void *self, const hd_model *m, double t, 
   int k = i / 2;
   double pf[3], e[2], H, V;
   hd_catenary_info info;
+  if (q->dyn[k] && q->started) {
+    double F[3];
+    if (i % 2) return hd_lumped_anchor_tension(q->dyn[k]);
+    if (dynamic_force(q, m, k, t, bodies, F)) return NAN;
+    return sqrt(F[0] * F[0] + F[1] * F[1] + F[2] * F[2]);
+  }
   if (solve(q, m, k, bodies, pf, e, &H, &V, &info)) return NAN;
   return i % 2 ? hypot(info.H_a, info.V_a) : hypot(H, V);
 }

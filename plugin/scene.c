@@ -510,9 +510,15 @@ static int compile_database(const sc *c, const hd_ynode *h, const char *path, hd
 
 /* mooring: {line_types: [...], lines: [...]}: quasi-static catenary lines. */
 static int compile_mooring(const sc *c, const hd_ynode *root, hd_model *m) {
-  static const char *const keys[] = {"line_types", "lines", NULL};
-  static const char *const tkeys[] = {"name", "diameter", "mass_per_length", "EA", "seabed_friction", NULL};
-  static const char *const lkeys[] = {"name", "type", "body", "fairlead", "anchor", "length", NULL};
+  static const char *const keys[] = {"line_types", "lines", "seabed", NULL};
+  static const char *const tkeys[] = {"name", "diameter", "mass_per_length", "EA", "seabed_friction",
+                                      "internal_damping", "cd_normal", "cd_axial", "ca_normal", "ca_axial", NULL};
+  static const char *const lkeys[] = {"name", "type", "body", "fairlead", "anchor", "length", "model", "segments",
+                                      NULL};
+  static const char *const skeys[] = {"stiffness", "damping", NULL};
+  static const char *const models[] = {"catenary", "lumped", NULL};
+  /* Seabed and lumped-line defaults: the ITI barge's MoorDyn deck. */
+  double kb = 3.0e4, cbt = 3.0e4;
   const hd_ynode *mo = hd_ynode_get(root, "mooring");
   char kp[SC_PATH], ip[SC_PATH], name[HD_NAME_MAX];
   int rc;
@@ -520,7 +526,11 @@ static int compile_mooring(const sc *c, const hd_ynode *root, hd_model *m) {
   if ((rc = check_map(c, mo, "mooring")) || (rc = check_keys(c, mo, "mooring", keys)) ||
       (rc = require(c, mo, "mooring", "line_types")) || (rc = require(c, mo, "mooring", "lines")))
     return rc;
-  const hd_ynode *ts = hd_ynode_get(mo, "line_types"), *ls = hd_ynode_get(mo, "lines");
+  const hd_ynode *ts = hd_ynode_get(mo, "line_types"), *ls = hd_ynode_get(mo, "lines"), *sb = hd_ynode_get(mo, "seabed");
+  if (sb && ((rc = check_map(c, sb, "mooring.seabed")) || (rc = check_keys(c, sb, "mooring.seabed", skeys)) ||
+             (rc = get_number(c, sb, "mooring.seabed", "stiffness", 0.0, 0, &kb)) ||
+             (rc = get_number(c, sb, "mooring.seabed", "damping", 0.0, 0, &cbt))))
+    return rc;
   if (ts->kind != HD_YNODE_SEQ || ts->n < 1) return sc_fail(c, ts, "mooring.line_types", "expected a list of line types");
   if (ls->kind != HD_YNODE_SEQ || ls->n < 1) return sc_fail(c, ls, "mooring.lines", "expected a list of lines");
   m->line = calloc((size_t)ls->n, sizeof(hd_line_def));
@@ -563,6 +573,29 @@ static int compile_mooring(const sc *c, const hd_ynode *root, hd_model *m) {
         (rc = get_number(c, t, tp, "EA", 0.0, 1, &d->EA)) ||
         (rc = get_number(c, t, tp, "seabed_friction", 0.0, 0, &d->friction)))
       return rc;
+    double segs = 20;
+    int model = 0;
+    d->BA = -0.8;
+    d->Cdn = 1.6;
+    d->Cdt = 0.1;
+    d->Can = 1.0;
+    d->Cat = 0.0;
+    if ((rc = get_number(c, t, tp, "internal_damping", -1e30, 0, &d->BA)) ||
+        (rc = get_number(c, t, tp, "cd_normal", 0.0, 0, &d->Cdn)) ||
+        (rc = get_number(c, t, tp, "cd_axial", 0.0, 0, &d->Cdt)) ||
+        (rc = get_number(c, t, tp, "ca_normal", 0.0, 0, &d->Can)) ||
+        (rc = get_number(c, t, tp, "ca_axial", 0.0, 0, &d->Cat)) ||
+        (rc = get_choice(c, l, ip, "model", models, "catenary or lumped", &model)) ||
+        (rc = get_number(c, l, ip, "segments", 1.0, 0, &segs)))
+      return rc;
+    if (segs != floor(segs)) {
+      sub(kp, ip, "segments");
+      return sc_fail(c, hd_ynode_get(l, "segments"), kp, "must be a whole number");
+    }
+    d->lumped = model;
+    d->segments = (int)segs;
+    d->seabed_k = kb;
+    d->seabed_c = cbt;
     d->anchor_on_seabed = fabs(d->anchor[2] + m->water_depth) <= 1e-6 * m->water_depth;
     m->nline++;
   }

@@ -138,8 +138,15 @@ typedef struct hd_line_def {
   double diameter;        /* m, volume-equivalent, for buoyancy */
   double mass_per_length; /* kg/m, in air */
   double EA;              /* N, > 0 */
-  double friction;        /* -, seabed friction coefficient, >= 0 */
+  double friction;        /* -, seabed friction coefficient, >= 0 (catenary model) */
   int anchor_on_seabed;   /* 1 when the anchor lies at the water depth */
+  int lumped;             /* 0: quasi-static catenary; 1: lumped-mass dynamic line */
+  int segments;           /* lumped: segments */
+  double BA;              /* lumped: internal damping, N s (< 0: minus the highest mode's damping ratio) */
+  double Cdn, Cdt;        /* lumped: normal and axial drag coefficients */
+  double Can, Cat;        /* lumped: normal and axial added-mass coefficients */
+  double seabed_k;        /* lumped: seabed stiffness, Pa/m */
+  double seabed_c;        /* lumped: seabed damping, Pa s/m */
 } hd_line_def;
 
 typedef struct hd_model {

@@ -63,6 +63,46 @@ static void test_moored_barge_stays(void **state) {
   hd_model_free(m);
 }
 
+/* The same moored barge with lumped-mass lines (20 segments): started at the
+ * (catenary) equilibrium, the dynamic lines settle to fairlead tensions
+ * within 1 % of the catenary's and the barge barely moves (the two line
+ * models' statics differ by a few tenths of a per cent). */
+static void test_lumped_lines(void **state) {
+  char path[1024], err[512], ov_lines[8][96];
+  snprintf(path, sizeof path, "%s/iti_barge_moored_pitch_decay.yaml", HD_SHIPPED_SCENES);
+  const char *ov[12] = {"bodies[0].initial_displacement=[0, 0, 0, 0, 0, 0]", "simulation.duration=20"};
+  for (int k = 0; k < 8; k++) {
+    snprintf(ov_lines[k], sizeof ov_lines[k], "mooring.lines[%d].model=lumped", k);
+    ov[2 + k] = ov_lines[k];
+  }
+  hd_model *cat = hd_model_load(path, ov, 2, err, sizeof err), *lum = hd_model_load(path, ov, 10, err, sizeof err);
+  if (!cat || !lum) fail_msg("%s", err);
+  hd_sim *sc = tu_sim(cat), *sl = tu_sim(lum);
+  long steps = lround(lum->duration / lum->dt);
+  double eq[6], worst = 0;
+  hd_sim_equilibrium_displacement(sl, 0, eq);
+  for (long k = 0; k < steps; k++) {
+    assert_int_equal(hd_sim_step(sl), 0);
+    double q[6];
+    hd_sim_body_displacement(sl, 0, q);
+    for (int i = 0; i < 3; i++) worst = fmax(worst, fabs(q[i] - eq[i]));
+  }
+  for (int k = 1; k <= 8; k++) {
+    char name[32];
+    snprintf(name, sizeof name, "FairTen%d", k);
+    double tl = hd_sim_channel_value(sl, hd_sim_channel_index(sl, name));
+    double tc = hd_sim_channel_value(sc, hd_sim_channel_index(sc, name));
+    if (k == 1) printf("lumped FairTen1 %.1f N, catenary %.1f N (%+.3f %%); largest motion in 20 s %.2e m\n", tl, tc,
+                       100 * (tl / tc - 1), worst);
+    assert_true(fabs(tl / tc - 1) < 0.01);
+  }
+  assert_true(worst < 5e-3);
+  hd_sim_destroy(sc);
+  hd_sim_destroy(sl);
+  hd_model_free(cat);
+  hd_model_free(lum);
+}
+
 /* `hydrode equilibrium --json`: keys are channel names in output units. */
 static void test_cli(void **state) {
   char dir[512], args[1024];
@@ -82,6 +122,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_linear_box),
       cmocka_unit_test(test_moored_barge_stays),
+      cmocka_unit_test(test_lumped_lines),
       cmocka_unit_test(test_cli),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
