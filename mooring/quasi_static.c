@@ -245,28 +245,39 @@ static void moor_reset(void *self) {
   q->tc = 0;
 }
 
-static int moor_nchannel(const void *self, const hd_model *m) { return 2 * m->nline; }
+/* Per line: FairTen, AnchTen, and the line's force on the fairlead FairFx, FairFy, FairFz. */
+#define MOOR_NCH 5
+
+static int moor_nchannel(const void *self, const hd_model *m) { return MOOR_NCH * m->nline; }
 
 static void moor_channel_info(const void *self, const hd_model *m, int i, char *name, char *unit, char *desc) {
-  int k = i / 2, anchor = i % 2;
-  snprintf(name, HD_NAME_MAX, "%s%d", anchor ? "AnchTen" : "FairTen", k + 1);
+  static const char *const tag[MOOR_NCH] = {"FairTen", "AnchTen", "FairFx", "FairFy", "FairFz"};
+  int k = i / MOOR_NCH, c = i % MOOR_NCH;
+  snprintf(name, HD_NAME_MAX, "%s%d", tag[c], k + 1);
   snprintf(unit, 16, "N");
-  snprintf(desc, 128, "tension of mooring line '%s' at its %s", m->line[k].name, anchor ? "anchor" : "fairlead");
+  if (c < 2)
+    snprintf(desc, 128, "tension of mooring line '%s' at its %s", m->line[k].name, c ? "anchor" : "fairlead");
+  else
+    snprintf(desc, 128, "force of mooring line '%s' on its fairlead, inertial %c", m->line[k].name, "xyz"[c - 2]);
 }
 
 static double moor_channel_value(const void *self, const hd_model *m, double t, const hd_body_state *bodies, int i) {
   const moor *q = self;
-  int k = i / 2;
-  double pf[3], e[2], H, V;
-  hd_catenary_info info;
+  int k = i / MOOR_NCH, c = i % MOOR_NCH;
+  double F[3];
   if (q->dyn[k] && q->started) {
-    double F[3];
-    if (i % 2) return hd_lumped_anchor_tension(q->dyn[k]);
+    if (c == 1) return hd_lumped_anchor_tension(q->dyn[k]);
     if (dynamic_force(q, m, k, t, bodies, F)) return NAN;
-    return sqrt(F[0] * F[0] + F[1] * F[1] + F[2] * F[2]);
+  } else {
+    double pf[3], e[2], H, V;
+    hd_catenary_info info;
+    if (solve(q, m, k, bodies, pf, e, &H, &V, &info)) return NAN;
+    if (c == 1) return hypot(info.H_a, info.V_a);
+    F[0] = -H * e[0];
+    F[1] = -H * e[1];
+    F[2] = -V;
   }
-  if (solve(q, m, k, bodies, pf, e, &H, &V, &info)) return NAN;
-  return i % 2 ? hypot(info.H_a, info.V_a) : hypot(H, V);
+  return c == 0 ? sqrt(F[0] * F[0] + F[1] * F[1] + F[2] * F[2]) : F[c - 2];
 }
 
 int hd_mooring_check(const hd_model *m, const hd_body_state *bodies, char *err, size_t errlen) {

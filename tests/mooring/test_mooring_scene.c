@@ -61,6 +61,14 @@ static void test_iti_static_tensions(void **state) {
     assert_true(fabs(t / T - 1) < 1e-3);
     snprintf(name, sizeof name, "AnchTen%d", k);
     assert_true(hd_sim_channel_value(s, hd_sim_channel_index(s, name)) < t);
+    /* The components make up the tension. */
+    double f[3];
+    for (int c = 0; c < 3; c++) {
+      snprintf(name, sizeof name, "FairF%c%d", "xyz"[c], k);
+      f[c] = hd_sim_channel_value(s, hd_sim_channel_index(s, name));
+    }
+    assert_true(fabs(sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]) - t) < 1e-9 * t);
+    assert_true(f[2] < 0);
   }
   vertical = -hd_sim_channel_value(s, hd_sim_channel_index(s, "PtfmMoorFzi"));
   printf("total vertical mooring load %.0f N (8 x MAP's V = %.0f N)\n", vertical, 8 * 257299.0);
@@ -101,6 +109,16 @@ static void test_bad_lines(void **state) {
   assert_null(hd_sim_create(m, err, sizeof err));
   printf("%s\n", err);
   assert_non_null(strstr(err, "mooring line 'line1'"));
+  hd_model_free(m);
+  /* An anchor above the fairlead that the line cannot reach. */
+  const char *uphill = "simulation: {dt: 0.1, duration: 1}\nbodies: [{name: b, mass: 1, inertia: [1, 1, 1]}]\n"
+                       "mooring:\n  line_types: [{name: chain, diameter: 0.1, mass_per_length: 100, EA: 1e8}]\n"
+                       "  lines: [{name: up, type: chain, body: b, fairlead: [0, 0, -20], anchor: [30, 0, 10], length: 20}]\n";
+  m = load(uphill, err, sizeof err);
+  assert_non_null(m);
+  assert_null(hd_sim_create(m, err, sizeof err));
+  printf("%s\n", err);
+  assert_non_null(strstr(err, "mooring line 'up'"));
   hd_model_free(m);
   const char *bad_type = "simulation: {dt: 0.1, duration: 1}\nbodies: [{name: b, mass: 1, inertia: [1, 1, 1]}]\n"
                          "mooring:\n  line_types: [{name: chain, diameter: 0.1, mass_per_length: 100, EA: 1e8}]\n"
