@@ -58,6 +58,16 @@ static __attribute__((unused)) double tu_rel_rms(const double *a, const double *
   return sqrt(num / den);
 }
 
+/* Write `text` to dir/name; returns 0, or -1 when the file cannot be made. */
+static __attribute__((unused)) int tu_write_file(const char *dir, const char *name, const char *text) {
+  char path[1024];
+  snprintf(path, sizeof path, "%s/%s", dir, name);
+  FILE *f = fopen(path, "w");
+  if (!f) return -1;
+  fputs(text, f);
+  return fclose(f) == 0 ? 0 : -1;
+}
+
 /* Path of the ITI barge WAMIT root in the shared reference data, or NULL
  * when the folder is absent (the test then skips; with CI set it fails). */
 static __attribute__((unused)) const char *tu_iti_wamit(void) {

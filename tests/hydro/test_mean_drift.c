@@ -12,14 +12,8 @@
 
 static char dir[256];
 
-static void put(const char *name, const char *text) {
-  char path[512];
-  snprintf(path, sizeof path, "%s/%s", dir, name);
-  FILE *f = fopen(path, "w");
-  assert_non_null(f);
-  fputs(text, f);
-  fclose(f);
-}
+/* A file of the test's scratch folder. */
+static void put(const char *name, const char *text) { assert_int_equal(tu_write_file(dir, name, text), 0); }
 
 /* A one-body database: A_inf and one finite frequency, excitation at two
  * periods and one heading, drift at periods 10 s and 5 s. */

@@ -12,14 +12,8 @@
 
 static char dir[256];
 
-static void write_file(const char *name, const char *text) {
-  char path[512];
-  snprintf(path, sizeof path, "%s/%s", dir, name);
-  FILE *f = fopen(path, "w");
-  assert_non_null(f);
-  fputs(text, f);
-  fclose(f);
-}
+/* A file of the test's scratch folder. */
+static void write_file(const char *name, const char *text) { assert_int_equal(tu_write_file(dir, name, text), 0); }
 
 static hd_model *load(const char *scene_text, char *err, size_t errlen) {
   write_file("scene.yaml", scene_text);
