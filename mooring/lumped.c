@@ -31,6 +31,7 @@ struct hd_lumped_line {
   double l0;                 /* m, unstretched segment length L/N */
   double d, A, mu, EA, BA;   /* BA in N s (a -zeta input already converted) */
   double Cdn, Cdt, Can, Cat, rho, g, depth, kb, cb;
+  double current[3];         /* m/s, uniform water velocity */
   double dt, dt_stable;      /* s */
   double *x, *v;             /* 3(N+1): every node, world; node 0 anchor, node N fairlead */
   double *x0, *v0;           /* 3(N+1): state at the start of an advance (restored on divergence) */
@@ -108,9 +109,11 @@ static int lm_forces(hd_lumped_line *l, const double *x, const double *v) {
     double *Fi = l->F + 3 * i;
     Fi[2] -= wet * s;
     if (v) {
-      /* Morison drag on the velocity relative to still water, split along
-       * the node's mean tangent (MoorDyn: tangential drag on pi d l) */
-      const double *vi = v + 3 * i;
+      /* Morison drag on the velocity relative to the (uniformly moving)
+       * water, split along the node's mean tangent (MoorDyn: tangential
+       * drag on pi d l). */
+      double vi[3];
+      for (int k = 0; k < 3; k++) vi[k] = v[3 * i + k] - l->current[k];
       double q[3];
       const double *pa = x + 3 * (i > 0 ? i - 1 : 0), *pb = x + 3 * (i < N ? i + 1 : N);
       double qd[3] = {pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2]}, qn = sqrt(dot3(qd, qd));
@@ -286,6 +289,7 @@ hd_lumped_line *hd_lumped_create(const hd_lumped_line_def *def, const double anc
   l->EA = def->EA;
   l->BA = def->BA >= 0 ? def->BA : -def->BA * l->l0 * sqrt(def->EA * def->mu);
   l->Cdn = def->Cdn;
+  for (int k = 0; k < 3; k++) l->current[k] = def->current[k];
   l->Cdt = def->Cdt;
   l->Can = def->Can;
   l->Cat = def->Cat;

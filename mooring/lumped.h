@@ -31,6 +31,7 @@ typedef struct hd_lumped_line_def {
   double Cdn, Cdt;  /* -, normal drag on d * l and tangential drag on pi * d * l (MoorDyn's Cd, CdAx) (>= 0) */
   double Can, Cat;  /* -, normal and tangential added-mass coefficients on the volume pi d^2/4 l (>= 0) */
   double rho;       /* kg/m^3, water density (>= 0) */
+  double current[3]; /* m/s, uniform current the drag acts on (zeros: still water) */
   double g;         /* m/s^2, gravity (>= 0) */
   double depth;     /* m, water depth (> 0): the seabed is the plane z = -depth */
   double kb;        /* Pa/m, seabed stiffness: contact pressure per penetration on the area d * l (>= 0) */

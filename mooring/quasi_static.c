@@ -86,6 +86,7 @@ static int make_dynamic(moor *q, const hd_model *m, char *err, size_t n) {
     d.Can = l->Can;
     d.Cat = l->Cat;
     d.rho = m->rho;
+    for (int c = 0; c < 3; c++) d.current[c] = m->current[c];
     d.g = m->g;
     d.depth = m->water_depth;
     d.kb = l->seabed_k;

@@ -506,8 +506,40 @@ static void test_bad_input(void **state) {
   hd_lumped_destroy(l);
 }
 
+/* A uniform current across a taut, neutrally buoyant line: at rest the line
+ * passes the whole drag, 1/2 rho Cdn d U^2 over its length, to its two ends.
+ * Allowance: the end nodes' half-segment shares (1/N each, 2.5 % at N = 40)
+ * and the slight deflection (cos of a few degrees). */
+static void test_current_drag(void **state) {
+  hd_lumped_line_def d = hd_lumped_default();
+  d.name = "taut";
+  d.L = 99.0;
+  d.N = 40;
+  d.d = 0.1;
+  d.EA = 1e7;
+  d.rho = 1025;
+  d.mu = 1025 * M_PI * 0.1 * 0.1 / 4; /* neutrally buoyant */
+  d.g = 9.80665;
+  d.depth = 150;
+  d.kb = 3e4;
+  d.cb = 3e4;
+  d.current[1] = 1.0;
+  double a[3] = {0, 0, -50}, f[3] = {100, 0, -50}, zero[3] = {0, 0, 0}, F[3], Fa[3];
+  char err[256];
+  hd_lumped_line *l = hd_lumped_create(&d, a, f, err, sizeof err);
+  if (!l) fail_msg("%s", err);
+  for (int k = 0; k < 3000; k++) assert_int_equal(hd_lumped_advance(l, 0.1 * k, 0.1 * (k + 1), f, zero, f, zero, F), 0);
+  hd_lumped_anchor_force(l, Fa);
+  double drag = 0.5 * 1025 * d.Cdn * d.d * 1.0 * d.L, total = F[1] + Fa[1];
+  printf("current 1 m/s across a taut line: end forces along the current %.1f N, drag 1/2 rho Cd d U^2 L %.1f N (%+.2f %%)\n",
+         total, drag, 100 * (total / drag - 1));
+  assert_true(fabs(total / drag - 1) < 0.03);
+  hd_lumped_destroy(l);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_current_drag),
       cmocka_unit_test(test_bad_input),       cmocka_unit_test(test_static_vs_catenary),
       cmocka_unit_test(test_stable_step),     cmocka_unit_test(test_release_settles),
       cmocka_unit_test(test_oscillation_convergence),
