@@ -246,14 +246,49 @@ static void moor_reset(void *self) {
   q->tc = 0;
 }
 
-/* Per line: FairTen, AnchTen, and the line's force on the fairlead FairFx, FairFy, FairFz. */
+/* Per line: FairTen, AnchTen, and the line's force on the fairlead FairFx,
+ * FairFy, FairFz; then, for lines with output_nodes, the points' x, y, z. */
 #define MOOR_NCH 5
 
-static int moor_nchannel(const void *self, const hd_model *m) { return MOOR_NCH * m->nline; }
+static int moor_nchannel(const void *self, const hd_model *m) {
+  int n = MOOR_NCH * m->nline;
+  for (int k = 0; k < m->nline; k++) n += 3 * m->line[k].output_nodes;
+  return n;
+}
+
+/* Channel i -> line k and component c (< MOOR_NCH), or node j and axis a. */
+static void channel_of(const hd_model *m, int i, int *k, int *c, int *j, int *a) {
+  *j = *a = -1;
+  *k = *c = 0;
+  if (i < MOOR_NCH * m->nline) {
+    *k = i / MOOR_NCH;
+    *c = i % MOOR_NCH;
+    return;
+  }
+  i -= MOOR_NCH * m->nline;
+  for (*k = 0; *k < m->nline; (*k)++) {
+    int n = 3 * m->line[*k].output_nodes;
+    if (i < n) {
+      *c = -1;
+      *j = i / 3;
+      *a = i % 3;
+      return;
+    }
+    i -= n;
+  }
+}
 
 static void moor_channel_info(const void *self, const hd_model *m, int i, char *name, char *unit, char *desc) {
   static const char *const tag[MOOR_NCH] = {"FairTen", "AnchTen", "FairFx", "FairFy", "FairFz"};
-  int k = i / MOOR_NCH, c = i % MOOR_NCH;
+  int k, c, j, a;
+  channel_of(m, i, &k, &c, &j, &a);
+  if (c < 0) {
+    snprintf(name, HD_NAME_MAX, "Line%dN%d%c", k + 1, j + 1, "XYZ"[a]);
+    snprintf(unit, 16, "m");
+    snprintf(desc, 128, "point %d of %d along mooring line '%s' (from the anchor), inertial %c", j + 1,
+             m->line[k].output_nodes, m->line[k].name, "xyz"[a]);
+    return;
+  }
   snprintf(name, HD_NAME_MAX, "%s%d", tag[c], k + 1);
   snprintf(unit, 16, "N");
   if (c < 2)
@@ -262,9 +297,35 @@ static void moor_channel_info(const void *self, const hd_model *m, int i, char *
     snprintf(desc, 128, "force of mooring line '%s' on its fairlead, inertial %c", m->line[k].name, "xyz"[c - 2]);
 }
 
+/* Point j (of n, evenly spaced in unstretched length from the anchor) of
+ * line k: the catenary's shape, or the lumped line's nodes interpolated. */
+static double node_coordinate(const moor *q, const hd_model *m, int k, const hd_body_state *bodies, int j, int a) {
+  const hd_line_def *l = &m->line[k];
+  int n = l->output_nodes;
+  if (q->dyn[k] && q->started) {
+    int nn = l->segments + 1;
+    hd_lumped_nodes(q->dyn[k], nn, q->save_x, NULL);
+    double s = (double)j / (n - 1) * (nn - 1);
+    int i0 = (int)floor(s);
+    if (i0 >= nn - 1) i0 = nn - 2;
+    double f = s - i0;
+    return (1 - f) * q->save_x[3 * i0 + a] + f * q->save_x[3 * (i0 + 1) + a];
+  }
+  double pf[3], e[2], H, V, xf, zf;
+  if (solve(q, m, k, bodies, pf, e, &H, &V, NULL)) return NAN;
+  geometry(l, &bodies[l->body], pf, e, &xf, &zf);
+  /* One point of the plane's shape: evaluate n points and pick j (n is small). */
+  double x[1000], z[1000];
+  hd_catenary_nodes(&q->cat[k], H, V, xf, zf, n, x, z);
+  double p[3] = {l->anchor[0] + x[j] * e[0], l->anchor[1] + x[j] * e[1], l->anchor[2] + z[j]};
+  return p[a];
+}
+
 static double moor_channel_value(const void *self, const hd_model *m, double t, const hd_body_state *bodies, int i) {
   const moor *q = self;
-  int k = i / MOOR_NCH, c = i % MOOR_NCH;
+  int k, c, j, a;
+  channel_of(m, i, &k, &c, &j, &a);
+  if (c < 0) return node_coordinate(q, m, k, bodies, j, a);
   double F[3];
   if (q->dyn[k] && q->started) {
     if (c == 1) return hd_lumped_anchor_tension(q->dyn[k]);

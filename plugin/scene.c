@@ -514,7 +514,7 @@ static int compile_mooring(const sc *c, const hd_ynode *root, hd_model *m) {
   static const char *const tkeys[] = {"name", "diameter", "mass_per_length", "EA", "seabed_friction",
                                       "internal_damping", "cd_normal", "cd_axial", "ca_normal", "ca_axial", NULL};
   static const char *const lkeys[] = {"name", "type", "body", "fairlead", "anchor", "length", "model", "segments",
-                                      NULL};
+                                      "output_nodes", NULL};
   static const char *const skeys[] = {"stiffness", "damping", NULL};
   static const char *const models[] = {"catenary", "lumped", NULL};
   /* Seabed and lumped-line defaults: the ITI barge's MoorDyn deck. */
@@ -573,7 +573,7 @@ static int compile_mooring(const sc *c, const hd_ynode *root, hd_model *m) {
         (rc = get_number(c, t, tp, "EA", 0.0, 1, &d->EA)) ||
         (rc = get_number(c, t, tp, "seabed_friction", 0.0, 0, &d->friction)))
       return rc;
-    double segs = 20;
+    double segs = 20, onodes = 0;
     int model = 0;
     d->BA = -0.8;
     d->Cdn = 1.6;
@@ -586,8 +586,14 @@ static int compile_mooring(const sc *c, const hd_ynode *root, hd_model *m) {
         (rc = get_number(c, t, tp, "ca_normal", 0.0, 0, &d->Can)) ||
         (rc = get_number(c, t, tp, "ca_axial", 0.0, 0, &d->Cat)) ||
         (rc = get_choice(c, l, ip, "model", models, "catenary or lumped", &model)) ||
-        (rc = get_number(c, l, ip, "segments", 1.0, 0, &segs)))
+        (rc = get_number(c, l, ip, "segments", 1.0, 0, &segs)) ||
+        (rc = get_number(c, l, ip, "output_nodes", 0.0, 0, &onodes)))
       return rc;
+    if (onodes != floor(onodes) || onodes == 1 || onodes > 1000) {
+      sub(kp, ip, "output_nodes");
+      return sc_fail(c, hd_ynode_get(l, "output_nodes"), kp, "must be 0 or a whole number from 2 to 1000");
+    }
+    d->output_nodes = (int)onodes;
     if (segs != floor(segs)) {
       sub(kp, ip, "segments");
       return sc_fail(c, hd_ynode_get(l, "segments"), kp, "must be a whole number");

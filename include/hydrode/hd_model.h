@@ -147,6 +147,7 @@ typedef struct hd_line_def {
   double Can, Cat;        /* lumped: normal and axial added-mass coefficients */
   double seabed_k;        /* lumped: seabed stiffness, Pa/m */
   double seabed_c;        /* lumped: seabed damping, Pa s/m */
+  int output_nodes;       /* points along the line published as channels (0: none) */
 } hd_line_def;
 
 typedef struct hd_model {

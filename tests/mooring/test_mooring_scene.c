@@ -137,6 +137,44 @@ static void test_bad_lines(void **state) {
   assert_non_null(strstr(err, "mooring.lines[0].length"));
 }
 
+/* Points along the lines as channels: the catenary's ends are the anchor
+ * and the fairlead, its points lie below the chord and on the seabed near
+ * the anchor; a lumped line's points follow its nodes. */
+static void test_node_outputs(void **state) {
+  char err[512];
+  const char *text = "simulation: {dt: 0.0125, duration: 1}\nenvironment: {water_depth: 150}\n"
+                     "bodies: [{name: b, mass: 1e6, inertia: [1e8, 1e8, 1e8]}]\n"
+                     "joints: [{type: fixed, body1: world, body2: b}]\n"
+                     "mooring:\n  line_types: [{name: chain, diameter: 0.0809, mass_per_length: 130.403, EA: 5.89e8}]\n"
+                     "  lines:\n    - {type: chain, body: b, fairlead: [20, 20, -4], anchor: [386.92, 171.98, -150],"
+                     " length: 473.312, output_nodes: 11}\n"
+                     "    - {type: chain, body: b, fairlead: [20, 20, -4], anchor: [386.92, 171.98, -150],"
+                     " length: 473.312, output_nodes: 21, model: lumped, segments: 20}\n";
+  hd_model *m = load(text, err, sizeof err);
+  if (!m) fail_msg("%s", err);
+  hd_sim *s = tu_sim(m);
+  for (int k = 0; k < 4; k++) assert_int_equal(hd_sim_step(s), 0); /* the lumped line is live */
+#define NODE(line, j, ax) hd_sim_channel_value(s, hd_sim_channel_index(s, "Line" #line "N" #j #ax))
+  assert_true(fabs(NODE(1, 1, X) - 386.92) < 1e-9 && fabs(NODE(1, 1, Z) + 150) < 1e-9);
+  assert_true(fabs(NODE(1, 11, X) - 20) < 1e-6 && fabs(NODE(1, 11, Y) - 20) < 1e-6 && fabs(NODE(1, 11, Z) + 4) < 1e-6);
+  assert_true(fabs(NODE(1, 2, Z) + 150) < 1e-9); /* 10 % along: on the seabed (263.6 m rest there) */
+  assert_true(NODE(1, 9, Z) < -4); /* below the fairlead */
+  /* The lumped line's points are its nodes, which started on the same catenary. */
+  double x[21 * 3];
+  for (int j = 1; j <= 21; j++) {
+    char name[32];
+    snprintf(name, sizeof name, "Line2N%dZ", j);
+    x[j - 1] = hd_sim_channel_value(s, hd_sim_channel_index(s, name));
+  }
+  assert_true(fabs(x[0] + 150) < 1e-9);
+  assert_true(fabs(x[20] + 4) < 1e-3);
+  assert_true(fabs(NODE(2, 11, Z) - NODE(1, 6, Z)) < 0.5); /* the two models' middles agree to the seabed sink */
+  printf("line nodes: catenary mid (N6) z %.3f m, lumped mid (N11) z %.3f m\n", NODE(1, 6, Z), NODE(2, 11, Z));
+#undef NODE
+  hd_sim_destroy(s);
+  hd_model_free(m);
+}
+
 /* Mooring wrench about the displaced origin for the barge translated by t
  * and rotated by the rotation vector th, computed here from the catenary
  * solver alone (independent of the force module and its stiffness). */
@@ -206,6 +244,7 @@ int main(void) {
       cmocka_unit_test(test_surge_curve),
       cmocka_unit_test(test_bad_lines),
       cmocka_unit_test(test_stiffness),
+      cmocka_unit_test(test_node_outputs),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
