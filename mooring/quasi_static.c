@@ -25,6 +25,7 @@ typedef struct moor {
   int started;
   int nmax;               /* largest node count */
   double *save_x, *save_v;/* node scratch, 3 nmax each */
+  char *err;              /* message of the last failed evaluation (scratch, not state) */
 } moor;
 
 /* The line's plane: horizontal unit vector e from anchor to fairlead, and
@@ -47,8 +48,10 @@ static int solve(const moor *q, const hd_model *m, int k, const hd_body_state *b
   geometry(l, &bodies[l->body], pf, e, &xf, &zf);
   *H = q->guess[2 * k];
   *V = q->guess[2 * k + 1];
-  char err[256];
-  return hd_catenary_solve(&q->cat[k], xf, zf, H, V, info, err, sizeof err);
+  char err[256] = "";
+  int rc = hd_catenary_solve(&q->cat[k], xf, zf, H, V, info, err, sizeof err);
+  if (rc) snprintf(q->err, 512, "mooring line '%s': %s", l->name, err);
+  return rc;
 }
 
 static void moor_destroy(void *self) {
@@ -62,6 +65,7 @@ static void moor_destroy(void *self) {
   free(q->save_v);
   free(q->cat);
   free(q->guess);
+  free(q->err);
   free(q);
 }
 
@@ -121,10 +125,11 @@ static int moor_create(const hd_model *m, void *user, void **self, char *err, si
     moor_destroy(q);
     return HD_ENOMEM;
   }
+  q->err = calloc(512, 1);
   q->dyn = calloc((size_t)(q->n > 0 ? q->n : 1), sizeof *q->dyn);
   q->xc = calloc((size_t)(q->n > 0 ? q->n : 1) * 3, sizeof(double));
   q->vc = calloc((size_t)(q->n > 0 ? q->n : 1) * 3, sizeof(double));
-  if (!q->dyn || !q->xc || !q->vc) {
+  if (!q->dyn || !q->xc || !q->vc || !q->err) {
     moor_destroy(q);
     return HD_ENOMEM;
   }
@@ -162,6 +167,7 @@ static int dynamic_force(const moor *q, const hd_model *m, int k, double t, cons
   fairlead_motion(m, k, bodies, x, v);
   hd_lumped_nodes(l, nn, q->save_x, q->save_v);
   int rc = hd_lumped_advance(l, q->tc, t, q->xc + 3 * k, q->vc + 3 * k, x, v, F);
+  if (rc) snprintf(q->err, 512, "mooring line '%s': %s", m->line[k].name, hd_lumped_error(l));
   hd_lumped_set_nodes(l, nn, q->save_x, q->save_v);
   /* The fairlead row is the line's own: put it back too by a zero-length
    * advance at the committed fairlead. */
@@ -359,6 +365,8 @@ int hd_mooring_check(const hd_model *m, const hd_body_state *bodies, char *err, 
   return HD_OK;
 }
 
+static const char *moor_error(const void *self) { return ((const moor *)self)->err; }
+
 const hd_force_ops hd_mooring_qs_ops = {
     .name = "Moor",
     .description = "quasi-static mooring",
@@ -367,6 +375,7 @@ const hd_force_ops hd_mooring_qs_ops = {
     .advance = moor_advance,
     .reset = moor_reset,
     .destroy = moor_destroy,
+    .error = moor_error,
     .nchannel = moor_nchannel,
     .channel_info = moor_channel_info,
     .channel_value = moor_channel_value,

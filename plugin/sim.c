@@ -303,8 +303,11 @@ int hd_sim_eval_forces(hd_sim *s, double t, const hd_body_state *bodies, const d
     double *dst = record ? md->wrench : s->wrench_scratch;
     memset(dst, 0, n6 * sizeof(double));
     int rc = md->ops->compute(md->self, s->m, t, bodies, md->nx ? x + md->xoff : NULL, dst);
-    if (rc < 0)
-      return hd_sim_fail(s, HD_ENUMERIC, "force module '%s' failed at t = %.6g s", md->ops->name, t);
+    if (rc < 0) {
+      const char *why = md->ops->error ? md->ops->error(md->self) : NULL;
+      return hd_sim_fail(s, HD_ENUMERIC, "force module '%s' failed at t = %.6g s%s%s", md->ops->name, t,
+                         why && why[0] ? ": " : "", why ? why : "");
+    }
     if (rc > 0) s->nwarn++;
     for (size_t k = 0; k < n6; k++) out[k] += dst[k];
   }

@@ -120,6 +120,25 @@ static void test_bad_lines(void **state) {
   printf("%s\n", err);
   assert_non_null(strstr(err, "mooring line 'up'"));
   hd_model_free(m);
+  /* A line that becomes unsolvable during the run (its body dragged away by a
+   * huge command) stops the sim with the line's name. */
+  const char *dragged = "simulation: {dt: 0.1, duration: 10}\nenvironment: {g: 0}\n"
+                        "bodies: [{name: b, mass: 1000, inertia: [1, 1, 1]}]\n"
+                        "mooring:\n  line_types: [{name: chain, diameter: 0.1, mass_per_length: 100, EA: 1e8}]\n"
+                        "  lines: [{name: tether, type: chain, body: b, fairlead: [0, 0, -10], anchor: [100, 0, -150],"
+                        " length: 200}]\n";
+  m = load(dragged, err, sizeof err);
+  assert_non_null(m);
+  hd_sim *s2 = tu_sim(m);
+  double push[6] = {-1e9, 0, 0, 0, 0, 0};
+  hd_sim_set_command_wrench(s2, 0, push);
+  int rc = 0;
+  for (int k = 0; k < 100 && !rc; k++) rc = hd_sim_step(s2);
+  printf("%s\n", hd_sim_last_error(s2));
+  assert_int_equal(rc, HD_ENUMERIC);
+  assert_non_null(strstr(hd_sim_last_error(s2), "mooring line 'tether'"));
+  hd_sim_destroy(s2);
+  hd_model_free(m);
   const char *bad_type = "simulation: {dt: 0.1, duration: 1}\nbodies: [{name: b, mass: 1, inertia: [1, 1, 1]}]\n"
                          "mooring:\n  line_types: [{name: chain, diameter: 0.1, mass_per_length: 100, EA: 1e8}]\n"
                          "  lines: [{type: rope, body: b, fairlead: [0, 0, 0], anchor: [100, 0, -50], length: 120}]\n";
