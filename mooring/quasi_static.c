@@ -28,6 +28,13 @@ typedef struct moor {
   char *err;              /* message of the last failed evaluation (scratch, not state) */
 } moor;
 
+/* The catenary of a scene line: its apparent (wet) weight per length in water. */
+static hd_catenary_line catenary_of(const hd_model *m, const hd_line_def *l) {
+  hd_catenary_line c = {l->length, (l->mass_per_length - m->rho * HD_PI * l->diameter * l->diameter / 4) * m->g,
+                        l->EA, l->friction, l->anchor_on_seabed};
+  return c;
+}
+
 /* The line's plane: horizontal unit vector e from anchor to fairlead, and
  * the fairlead's position (xf, zf) in it. */
 static void geometry(const hd_line_def *l, const hd_body_state *s, double pf[3], double e[2], double *xf,
@@ -133,16 +140,7 @@ static int moor_create(const hd_model *m, void *user, void **self, char *err, si
     moor_destroy(q);
     return HD_ENOMEM;
   }
-  for (int k = 0; k < q->n; k++) {
-    const hd_line_def *l = &m->line[k];
-    hd_catenary_line *c = &q->cat[k];
-    c->L = l->length;
-    c->EA = l->EA;
-    c->cb = l->friction;
-    c->anchor_on_seabed = l->anchor_on_seabed;
-    /* Apparent weight in water per unstretched length. */
-    c->w = (l->mass_per_length - m->rho * HD_PI * l->diameter * l->diameter / 4) * m->g;
-  }
+  for (int k = 0; k < q->n; k++) q->cat[k] = catenary_of(m, &m->line[k]);
   int rc = make_dynamic(q, m, err, n);
   if (rc) {
     moor_destroy(q);
@@ -303,56 +301,73 @@ static void moor_channel_info(const void *self, const hd_model *m, int i, char *
     snprintf(desc, 128, "force of mooring line '%s' on its fairlead, inertial %c", m->line[k].name, "xyz"[c - 2]);
 }
 
-/* Point j (of n, evenly spaced in unstretched length from the anchor) of
- * line k: the catenary's shape, or the lumped line's nodes interpolated. */
-static double node_coordinate(const moor *q, const hd_model *m, int k, const hd_body_state *bodies, int j, int a) {
+/* The n points (x, y, z each) of line k, evenly spaced in unstretched
+ * length from the anchor: the catenary's shape, or the lumped line's nodes
+ * interpolated. NaN when the line cannot be solved. */
+static void line_points(const moor *q, const hd_model *m, int k, const hd_body_state *bodies, double *out) {
   const hd_line_def *l = &m->line[k];
   int n = l->output_nodes;
   if (q->dyn[k] && q->started) {
     int nn = l->segments + 1;
     hd_lumped_nodes(q->dyn[k], nn, q->save_x, NULL);
-    double s = (double)j / (n - 1) * (nn - 1);
-    int i0 = (int)floor(s);
-    if (i0 >= nn - 1) i0 = nn - 2;
-    double f = s - i0;
-    return (1 - f) * q->save_x[3 * i0 + a] + f * q->save_x[3 * (i0 + 1) + a];
+    for (int j = 0; j < n; j++) {
+      double s = (double)j / (n - 1) * (nn - 1);
+      int i0 = (int)floor(s);
+      if (i0 >= nn - 1) i0 = nn - 2;
+      double f = s - i0;
+      for (int a = 0; a < 3; a++) out[3 * j + a] = (1 - f) * q->save_x[3 * i0 + a] + f * q->save_x[3 * (i0 + 1) + a];
+    }
+    return;
   }
-  double pf[3], e[2], H, V, xf, zf;
-  if (solve(q, m, k, bodies, pf, e, &H, &V, NULL)) return NAN;
+  double pf[3], e[2], H, V, xf, zf, x[1000], z[1000];
+  if (solve(q, m, k, bodies, pf, e, &H, &V, NULL)) {
+    for (int j = 0; j < 3 * n; j++) out[j] = NAN;
+    return;
+  }
   geometry(l, &bodies[l->body], pf, e, &xf, &zf);
-  /* One point of the plane's shape: evaluate n points and pick j (n is small). */
-  double x[1000], z[1000];
   hd_catenary_nodes(&q->cat[k], H, V, xf, zf, n, x, z);
-  double p[3] = {l->anchor[0] + x[j] * e[0], l->anchor[1] + x[j] * e[1], l->anchor[2] + z[j]};
-  return p[a];
+  for (int j = 0; j < n; j++) {
+    out[3 * j] = l->anchor[0] + x[j] * e[0];
+    out[3 * j + 1] = l->anchor[1] + x[j] * e[1];
+    out[3 * j + 2] = l->anchor[2] + z[j];
+  }
 }
 
-static double moor_channel_value(const void *self, const hd_model *m, double t, const hd_body_state *bodies, int i) {
+static void moor_channel_values(const void *self, const hd_model *m, double t, const hd_body_state *bodies,
+                                double *out) {
   const moor *q = self;
-  int k, c, j, a;
-  channel_of(m, i, &k, &c, &j, &a);
-  if (c < 0) return node_coordinate(q, m, k, bodies, j, a);
-  double F[3];
-  if (q->dyn[k] && q->started) {
-    if (c == 1) return hd_lumped_anchor_tension(q->dyn[k]);
-    if (dynamic_force(q, m, k, t, bodies, F)) return NAN;
-  } else {
-    double pf[3], e[2], H, V;
-    hd_catenary_info info;
-    if (solve(q, m, k, bodies, pf, e, &H, &V, &info)) return NAN;
-    if (c == 1) return hypot(info.H_a, info.V_a);
-    F[0] = -H * e[0];
-    F[1] = -H * e[1];
-    F[2] = -V;
+  /* One solve (or one scratch integration) per line for its five values. */
+  for (int k = 0; k < m->nline; k++) {
+    double F[3] = {NAN, NAN, NAN}, anchor = NAN, *o = out + MOOR_NCH * k;
+    if (q->dyn[k] && q->started) {
+      anchor = hd_lumped_anchor_tension(q->dyn[k]);
+      if (dynamic_force(q, m, k, t, bodies, F)) F[0] = F[1] = F[2] = NAN;
+    } else {
+      double pf[3], e[2], H, V;
+      hd_catenary_info info;
+      if (solve(q, m, k, bodies, pf, e, &H, &V, &info) == 0) {
+        anchor = hypot(info.H_a, info.V_a);
+        F[0] = -H * e[0];
+        F[1] = -H * e[1];
+        F[2] = -V;
+      }
+    }
+    o[0] = sqrt(F[0] * F[0] + F[1] * F[1] + F[2] * F[2]);
+    o[1] = anchor;
+    memcpy(o + 2, F, sizeof F);
   }
-  return c == 0 ? sqrt(F[0] * F[0] + F[1] * F[1] + F[2] * F[2]) : F[c - 2];
+  /* Then the points along the lines that ask for them. */
+  double *o = out + MOOR_NCH * m->nline;
+  for (int k = 0; k < m->nline; k++) {
+    line_points(q, m, k, bodies, o);
+    o += 3 * m->line[k].output_nodes;
+  }
 }
 
 int hd_mooring_check(const hd_model *m, const hd_body_state *bodies, char *err, size_t errlen) {
   for (int k = 0; k < m->nline; k++) {
     const hd_line_def *l = &m->line[k];
-    hd_catenary_line c = {l->length, (l->mass_per_length - m->rho * HD_PI * l->diameter * l->diameter / 4) * m->g,
-                          l->EA, l->friction, l->anchor_on_seabed};
+    hd_catenary_line c = catenary_of(m, l);
     double pf[3], e[2], xf, zf, H = 0, V = 0;
     char msg[256] = "";
     geometry(l, &bodies[l->body], pf, e, &xf, &zf);
@@ -378,7 +393,7 @@ const hd_force_ops hd_mooring_qs_ops = {
     .error = moor_error,
     .nchannel = moor_nchannel,
     .channel_info = moor_channel_info,
-    .channel_value = moor_channel_value,
+    .channel_values = moor_channel_values,
 };
 
 static void skew3(const double a[3], double S[9]) {
@@ -393,8 +408,7 @@ int hd_mooring_stiffness(const hd_model *m, const hd_body_state *bodies, const i
   for (int k = 0; k < m->nline; k++) {
     const hd_line_def *l = &m->line[k];
     if (!on_body[l->body]) continue;
-    hd_catenary_line c = {l->length, (l->mass_per_length - m->rho * HD_PI * l->diameter * l->diameter / 4) * m->g,
-                          l->EA, l->friction, l->anchor_on_seabed};
+    hd_catenary_line c = catenary_of(m, l);
     double pf[3], e[2], xf, zf, H = 0, V = 0, K[4];
     char msg[256] = "";
     geometry(l, &bodies[l->body], pf, e, &xf, &zf);

@@ -133,7 +133,7 @@ hd_channels *hd_channels_create(const hd_sim *s) {
     }
   for (int i = 0; i < s->nmod; i++) {
     const hd_force_ops *op = s->mod[i].ops;
-    int nc = op->nchannel && op->channel_info && op->channel_value ? op->nchannel(s->mod[i].self, s->m) : 0;
+    int nc = op->nchannel && op->channel_info && op->channel_values ? op->nchannel(s->mod[i].self, s->m) : 0;
     for (int k = 0; k < nc; k++) {
       char name[HD_NAME_MAX] = "", unit[16] = "", desc[128] = "";
       op->channel_info(s->mod[i].self, s->m, k, name, unit, desc);
@@ -173,8 +173,10 @@ void hd_channels_update(hd_channels *c, const hd_sim *s) {
     double v = NAN;
     switch (h->kind) {
       case CH_MODULE:
-        v = s->mod[h->module].ops->channel_value(s->mod[h->module].self, s->m, s->t, s->bs, h->comp);
-        break;
+        /* A module's channels are contiguous: fill them all at its first. */
+        if (h->comp == 0)
+          s->mod[h->module].ops->channel_values(s->mod[h->module].self, s->m, s->t, s->bs, c->value + i);
+        continue;
       case CH_WAVE:
         v = s->m->waves ? hd_waves_elevation(s->m->waves, s->m->probe[h->comp][0], s->m->probe[h->comp][1], s->t) : 0.0;
         break;

@@ -71,14 +71,15 @@ typedef struct hd_force_ops {
   /* Extra scalar channels the module publishes besides its wrenches (e.g. a
    * mooring line's tensions); all three NULL when none. channel_info fills
    * name (< HD_NAME_MAX), unit (< 16) and description (< 128) of channel i;
-   * channel_value is its value in that unit for the given state (pure). */
+   * channel_values writes all of them (nchannel values, in those units) for
+   * the given state at once, so a module computes shared work once (pure). */
   /* Text of the module's last failure in compute (may be NULL): appended to
    * the sim's message, e.g. to name the mooring line that failed. */
   const char *(*error)(const void *self);
 
   int (*nchannel)(const void *self, const hd_model *m);
   void (*channel_info)(const void *self, const hd_model *m, int i, char *name, char *unit, char *desc);
-  double (*channel_value)(const void *self, const hd_model *m, double t, const hd_body_state *bodies, int i);
+  void (*channel_values)(const void *self, const hd_model *m, double t, const hd_body_state *bodies, double *out);
 
   /* Free the instance (may be NULL). Accepts self == NULL. */
   void (*destroy)(void *self);
