@@ -62,6 +62,7 @@ set(HD_SOURCES
   hydro/bem/rankine.c
   hydro/bem/bem_radiation.c
   hydro/bem/bem_wamit.c
+  hydro/bem/bem_db.c
   mooring/catenary.c
   mooring/lumped.c
   mooring/quasi_static.c

@@ -36,6 +36,27 @@ hd_mesh *hd_mesh_alloc(int nvert, int npanel) {
   return m;
 }
 
+hd_mesh *hd_mesh_merge(const hd_mesh *a, const hd_mesh *b) {
+  if (!a || !b) return NULL;
+  hd_mesh *m = hd_mesh_alloc(a->nvert + b->nvert, a->npanel + b->npanel);
+  if (!m) return NULL;
+  const hd_mesh *part[2] = {a, b};
+  int v0 = 0, p0 = 0;
+  for (int k = 0; k < 2; k++) {
+    const hd_mesh *q = part[k];
+    for (int i = 0; i < q->nvert; i++) {
+      m->x[v0 + i] = q->x[i];
+      m->y[v0 + i] = q->y[i];
+      m->z[v0 + i] = q->z[i];
+    }
+    for (int i = 0; i < 4 * q->npanel; i++)
+      m->v[4 * p0 + i] = q->v[i] < 0 ? -1 : q->v[i] + v0;
+    v0 += q->nvert;
+    p0 += q->npanel;
+  }
+  return m;
+}
+
 void hd_mesh_free(hd_mesh *m) {
   if (!m) return;
   free(m->x);

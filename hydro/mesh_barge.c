@@ -172,7 +172,8 @@ static int check_def(const hd_barge_def *d, char *err, size_t n) {
   return 0;
 }
 
-hd_mesh *hd_barge_mesh(const hd_barge_def *d, char *err, size_t errlen) {
+/* Generate the hull (lid = 0) or its interior waterplane lid (lid = 1). */
+static hd_mesh *barge_surface(const hd_barge_def *d, int lid, char *err, size_t errlen) {
   if (!d) {
     hd_mesh_msg(err, errlen, "no barge definition");
     return NULL;
@@ -209,6 +210,18 @@ hd_mesh *hd_barge_mesh(const hd_barge_def *d, char *err, size_t errlen) {
   if (nx < 0 || ny < 0 || nz < 0 || (double)nx * ny > 4e6) {
     hd_mesh_msg(err, errlen, "panel size %g m is too small for this hull", d->panel_size);
     goto fail;
+  }
+  if (lid) {
+    /* The hull's interior at the still-water plane: every grid cell outside
+     * the openings, on the same grid lines as the hull's waterline, normal up.
+     * A capped opening's cell is left out too (the solid above its cap is
+     * cap_depth thin, and a lid there would sit on top of the cap panels). */
+    for (int i = 0; i + 1 < nx; i++)
+      for (int j = 0; j + 1 < ny; j++)
+        if (opening_at(d, 0.5 * (X[i] + X[i + 1]), 0.5 * (Y[j] + Y[j + 1])) < 0 &&
+            (rc = add_rect(&s, 2, 0.0, X[i], X[i + 1], Y[j], Y[j + 1], 1)))
+          goto nomem;
+    goto build;
   }
   /* Keel, deck and caps. */
   for (int i = 0; i + 1 < nx; i++)
@@ -258,6 +271,7 @@ hd_mesh *hd_barge_mesh(const hd_barge_def *d, char *err, size_t errlen) {
       }
     }
   }
+build:;
   double tol = 1e-7 * (d->width + d->length + d->height);
   m = hd_mesh_from_panels(s.n, s.xyz, s.nv, tol, 0, err, errlen);
   goto done;
@@ -275,4 +289,12 @@ done:
   free(s.xyz);
   free(s.nv);
   return m;
+}
+
+hd_mesh *hd_barge_mesh(const hd_barge_def *d, char *err, size_t errlen) {
+  return barge_surface(d, 0, err, errlen);
+}
+
+hd_mesh *hd_barge_lid(const hd_barge_def *d, char *err, size_t errlen) {
+  return barge_surface(d, 1, err, errlen);
 }

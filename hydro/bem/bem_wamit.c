@@ -45,6 +45,15 @@ int hd_bem_write_wamit(const char *root, const hd_bem_table *t, char *err, size_
                 t->A[36 * k + 6 * i + j] / t->rho, t->B[36 * k + 6 * i + j] / (t->rho * t->w[k]));
   }
   if (fclose(f) != 0) return open_fail(path, err, errlen);
+  if (t->C) {
+    snprintf(path, sizeof path, "%s.hst", root);
+    f = fopen(path, "w");
+    if (!f) return open_fail(path, err, errlen);
+    for (int i = 0; i < 6; i++)
+      for (int j = 0; j < 6; j++)
+        fprintf(f, "%5d %5d %20.12e\n", i + 1, j + 1, t->C[6 * i + j] / (t->rho * t->g));
+    if (fclose(f) != 0) return open_fail(path, err, errlen);
+  }
   if (t->nhead == 0) return HD_OK;
   snprintf(path, sizeof path, "%s.3", root);
   f = fopen(path, "w");

@@ -71,15 +71,25 @@ typedef struct hd_bem_table {
   int nhead;                /* headings (0: no .3 file) */
   const double *head;       /* rad [nhead] */
   const double _Complex *X; /* [nw][nhead][6] excitation, hd_bem_excitation's convention */
+  const double *C;          /* [36] hydrostatic restoring about the reference point, buoyancy only
+                               (hd_mesh_hydrostatics_compute with mass 0, as WAMIT with VCG = 0
+                               and as HydroDyn wants it), or NULL: no .hst */
 } hd_bem_table;
 
 /* Write ROOT.1 (and ROOT.3 when nhead > 0) in WAMIT's numeric format with
  * ULEN = 1, as hydro/wamit.c reads them: .1 lines "PER I J Abar Bbar" with
  * Abar = A / rho, Bbar = B / (rho w), PER = -1 for w = 0 and 0 for infinity
  * (no damping column); .3 lines "PER BETA I Mod Pha Re Im" with X / (rho g),
- * BETA and Pha in degrees; 13 significant digits. Returns 0, HD_EINVAL (bad
- * table) or HD_EIO with the file named in err. */
+ * BETA and Pha in degrees; and ROOT.hst when t->C is given, lines "I J Cbar"
+ * with Cbar = C / (rho g) (ULEN 1); 13 significant digits. Returns 0,
+ * HD_EINVAL (bad table) or HD_EIO with the file named in err. */
 int hd_bem_write_wamit(const char *root, const hd_bem_table *t, char *err, size_t errlen);
+
+/* Write the table as a WEC-Sim BEMIO HDF5 file (hydro/bemio_h5.h: one body,
+ * water depth 'infinite'); A(0) is kept in the file's exact hydrode copy
+ * only, as BEMIO has no slot for it; the frequency list of radiation and
+ * excitation is the same. Returns 0, HD_EINVAL, HD_ENOMEM or HD_EIO. */
+int hd_bem_write_bemio(const char *path, const hd_bem_table *t, char *err, size_t errlen);
 
 #ifdef __cplusplus
 }

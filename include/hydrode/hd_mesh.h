@@ -38,6 +38,11 @@ void hd_mesh_free(hd_mesh *m); /* accepts NULL */
 hd_mesh *hd_mesh_from_panels(int npanel, const double *xyz, const int *nv, double tol,
                              int keep_degenerate, char *err, size_t errlen);
 
+/* A new mesh holding a's panels then b's (vertices not shared between the
+ * two; no checks: the result may be non-manifold, e.g. a hull plus its BEM
+ * lid). NULL when out of memory or either is NULL. */
+hd_mesh *hd_mesh_merge(const hd_mesh *a, const hd_mesh *b);
+
 /* Vertices of panel p (3 or 4). */
 int hd_mesh_panel_nv(const hd_mesh *m, int p);
 /* Unit normal (by the vertex order), area (m^2) and centroid (m) of panel p. */
@@ -109,6 +114,16 @@ int hd_barge_add_chamber_grid(hd_barge_def *d, int nx, int ny, double sx, double
  * geometry (an opening outside the hull, two openings overlapping or
  * touching, a cap outside the draft). */
 hd_mesh *hd_barge_mesh(const hd_barge_def *d, char *err, size_t errlen);
+
+/* The interior free-surface lid of the same hull for the BEM solver's
+ * irregular-frequency removal (docs/theory/bem.md): quadrilaterals at z = 0
+ * covering the waterplane inside the outer sides and outside every opening
+ * (an OWC chamber's water surface is real free surface; a capped opening is
+ * left out as well), normals up, on the hull's own waterline grid so its
+ * edges meet the hull's waterline vertices. Not a physical surface: keep it
+ * out of hydrostatics, Froude-Krylov and rendering (hd_mesh_merge it into a
+ * copy for hd_bem only). NULL with a message as hd_barge_mesh. */
+hd_mesh *hd_barge_lid(const hd_barge_def *d, char *err, size_t errlen);
 
 /* ---- files ------------------------------------------------------------------ */
 

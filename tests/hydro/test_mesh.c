@@ -250,6 +250,62 @@ static void test_bad_barge(void **st) {
 }
 
 /* The fast cosine of the nonlinear Froude-Krylov loop against libm. */
+/* The BEM lid of the 4-chamber barge covers exactly its waterplane (the box
+ * minus the four 5 x 5 m chambers: 1500 m^2), lies at z = 0 with normals up,
+ * and each of its vertices on the hull's outline or an opening's edge is a
+ * vertex of the hull's waterline (so lid and hull meet without gaps). */
+static void test_lid(void **st) {
+  (void)st;
+  char err[256];
+  hd_barge_def d;
+  assert_int_equal(hd_barge_preset("owc4", &d), 0);
+  d.panel_size = 1.5;
+  hd_mesh *hull = hd_barge_mesh(&d, err, sizeof err), *lid = hd_barge_lid(&d, err, sizeof err);
+  assert_non_null(hull);
+  assert_non_null(lid);
+  double area = 0;
+  for (int p = 0; p < lid->npanel; p++) {
+    double n[3], a, c[3];
+    hd_mesh_panel_geometry(lid, p, n, &a, c);
+    area += a;
+    assert_true(fabs(c[2]) < 1e-12 && n[2] > 1 - 1e-12);
+  }
+  rel(area, 1500.0, 1e-12, "lid area");
+  int edge = 0;
+  for (int i = 0; i < lid->nvert; i++) {
+    double x = lid->x[i], y = lid->y[i];
+    int on_edge = fabs(fabs(x) - 20) < 1e-9 || fabs(fabs(y) - 20) < 1e-9;
+    for (int o = 0; o < d.nopen; o++)
+      on_edge |= fabs(fabs(x - d.open[o].center[0]) - 2.5) < 1e-9 && fabs(y - d.open[o].center[1]) <= 2.5 + 1e-9;
+    if (!on_edge) continue;
+    edge++;
+    int found = 0;
+    for (int k = 0; k < hull->nvert && !found; k++)
+      found = fabs(hull->x[k] - x) + fabs(hull->y[k] - y) + fabs(hull->z[k]) < 1e-9;
+    assert_true(found);
+  }
+  assert_true(edge > 100);
+  hd_mesh *both = hd_mesh_merge(hull, lid);
+  assert_non_null(both);
+  assert_int_equal(both->npanel, hull->npanel + lid->npanel);
+  assert_int_equal(both->nvert, hull->nvert + lid->nvert);
+  hd_mesh_free(both);
+  hd_mesh_free(hull);
+  hd_mesh_free(lid);
+  /* The ITI preset's capped moonpool is left out: 1600 - 100 m^2. */
+  assert_int_equal(hd_barge_preset("iti", &d), 0);
+  d.panel_size = 2;
+  lid = hd_barge_lid(&d, err, sizeof err);
+  area = 0;
+  for (int p = 0; p < lid->npanel; p++) {
+    double n[3], a, c[3];
+    hd_mesh_panel_geometry(lid, p, n, &a, c);
+    area += a;
+  }
+  rel(area, 1500.0, 1e-12, "iti lid area");
+  hd_mesh_free(lid);
+}
+
 static void test_fast_cos(void **st) {
   (void)st;
   double worst = 0;
@@ -269,7 +325,7 @@ int main(void) {
       cmocka_unit_test(test_owc4_hydrostatics), cmocka_unit_test(test_iti_hst),
       cmocka_unit_test(test_box_reference_point), cmocka_unit_test(test_symmetry),
       cmocka_unit_test(test_checks),           cmocka_unit_test(test_bad_barge),
-      cmocka_unit_test(test_fast_cos),
+      cmocka_unit_test(test_fast_cos),          cmocka_unit_test(test_lid),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

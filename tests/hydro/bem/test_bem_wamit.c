@@ -18,6 +18,7 @@
 #include <hydrode/hd_error.h>
 #include <hydrode/hd_mesh.h>
 
+#include "hydro/bemio_h5.h"
 #include "hydro/hydro_db.h"
 
 static hd_mesh *hemisphere(double a, int nt, int np) {
@@ -63,7 +64,12 @@ static void test_round_trip(void **state) {
   }
   assert_int_equal(hd_bem_radiation(m, &d, 0.0, A0, Bx, NULL, 0), 0);
   assert_int_equal(hd_bem_radiation(m, &d, INFINITY, Ainf, Bx, NULL, 0), 0);
-  hd_bem_table t = {d.rho, d.g, 3, w, A, B, A0, Ainf, 2, head, X};
+  /* Buoyancy restoring of the hemisphere from the mesh (a 6x6 with the
+   * heave, roll and pitch terms), written to .hst and read back. */
+  hd_mesh_hydrostatics hs;
+  const double ref[3] = {0, 0, 0}, cog[3] = {0, 0, 0};
+  assert_int_equal(hd_mesh_hydrostatics_compute(m, d.rho, d.g, ref, 0.0, cog, &hs), 0);
+  hd_bem_table t = {d.rho, d.g, 3, w, A, B, A0, Ainf, 2, head, X, hs.C};
   char root[512], err[512] = "";
   snprintf(root, sizeof root, "%s/test_bem_wamit_hemi", HD_BUILD_DIR);
   assert_int_equal(hd_bem_write_wamit(root, &t, err, sizeof err), 0);
@@ -95,9 +101,33 @@ static void test_round_trip(void **state) {
     assert_true(close_to(db->A0[q], A0[q], sa * 16));
     assert_true(close_to(db->Ainf[q], Ainf[q], sa * 16));
   }
+  assert_true(db->has_C);
+  for (int q = 0; q < 36; q++) assert_true(close_to(db->C[q], hs.C[q], fabs(hs.C[14]) * 16));
+  assert_true(hs.C[14] > 0);
   printf("  read back: A33(w=%.1f) %.6e kg, B33 %.6e N s/m, X3 %.6e%+.6ei N/m\n", w[1],
          db->A[36 + 14], db->B[36 + 14], db->X_re[(1 * 2 + 0) * 6 + 2],
          db->X_im[(1 * 2 + 0) * 6 + 2]);
+  hd_hydro_db_free(db);
+  /* BEMIO: the table written by hydrode reads back exactly (the reader's
+   * exact copy) through the independent reader of hydro/bemio_h5.c. */
+  char h5[600];
+  snprintf(h5, sizeof h5, "%s.h5", root);
+  assert_int_equal(hd_bem_write_bemio(h5, &t, err, sizeof err), 0);
+  db = hd_bemio_read(h5, err, sizeof err);
+  if (!db) printf("  %s\n", err);
+  assert_non_null(db);
+  assert_int_equal(db->nw, 3);
+  assert_int_equal(db->nhead, 2);
+  assert_true(db->has_A0 && db->has_Ainf && db->has_C);
+  assert_memory_equal(db->A, A, sizeof A);
+  assert_memory_equal(db->B, B, sizeof B);
+  assert_memory_equal(db->A0, A0, sizeof A0);
+  assert_memory_equal(db->Ainf, Ainf, sizeof Ainf);
+  assert_memory_equal(db->C, hs.C, sizeof hs.C);
+  for (int k = 0; k < 3 * 2 * 6; k++) {
+    assert_true(db->X_re[k] == creal(X[k]));
+    assert_true(db->X_im[k] == cimag(X[k]));
+  }
   hd_hydro_db_free(db);
   /* bad table, unwritable path */
   hd_bem_table bad = t;
