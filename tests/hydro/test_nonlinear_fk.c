@@ -321,6 +321,35 @@ static void test_small_waves_rao(void **st) {
   assert_true(worst < 0.02);
 }
 
+/* Near the pitch resonance (6 s, 1.2 % from the 6.07 s natural period, RAO
+ * 6.3 deg/m) H = 0.5 m already gives 1.6 deg of pitch, and the nonlinear
+ * model departs from the linear one by more than the 2 % bar (pitch -5.5 %).
+ * That departure is the model's third-order response amplified by the
+ * resonance, not a mismatch of the linear parts: the relative difference
+ * falls as H^2 (ten times smaller waves, a hundred times smaller
+ * difference) and is far inside the bar at H = 0.05 m. */
+static void test_resonance_convergence(void **st) {
+  (void)st;
+  if (!write_scenes()) return;
+  const double H[2] = {0.5, 0.05};
+  double e[2][3];
+  static const int dofs[] = {0, 2, 4};
+  for (int k = 0; k < 2; k++) {
+    app_rao_point lin, nl;
+    rao_pair(H[k], 6.0, &lin, &nl);
+    for (int q = 0; q < 3; q++) e[k][q] = nl.amp[dofs[q]] / lin.amp[dofs[q]] - 1;
+    printf("  T 6 s, H %.2f m: nonlinear / linear - 1: surge %+.3e heave %+.3e pitch %+.3e\n", H[k],
+           e[k][0], e[k][1], e[k][2]);
+  }
+  for (int q = 0; q < 3; q++) {
+    double ratio = e[0][q] / e[1][q];
+    printf("  dof %d: ratio of the differences %.1f (H^2 scaling: %.0f)\n", dofs[q], ratio,
+           (H[0] / H[1]) * (H[0] / H[1]));
+    assert_true(fabs(e[1][q]) < 2e-3);
+    assert_true(ratio > 70 && ratio < 130);
+  }
+}
+
 /* Not a pass/fail figure: how far the nonlinear model departs at H = 8 m. */
 static void test_large_waves_report(void **st) {
   (void)st;
@@ -347,6 +376,7 @@ int main(int argc, char **argv) {
       cmocka_unit_test(test_heave_decay_period),
       cmocka_unit_test(test_scene_errors),
       cmocka_unit_test(test_small_waves_rao),
+      cmocka_unit_test(test_resonance_convergence),
   };
   const struct CMUnitTest large[] = {
       cmocka_unit_test(test_large_waves_report),
