@@ -188,7 +188,7 @@ int app_cmd_bem(int argc, char **argv) {
     rc = bad == HD_ENUMERIC ? APP_EXIT_NUMERIC : APP_EXIT_INPUT;
     goto done;
   }
-  hd_bem_table t = {def.rho, def.g, nw, w, A, B, A0, Ainf, nh, head, X, NULL};
+  hd_bem_table t = {def.rho, def.g, nw, w, A, B, A0, Ainf, nh, head, X, NULL, 0};
   if (hd_bem_write_wamit(root, &t, err, sizeof err)) {
     app_report(root, err);
     rc = APP_EXIT_INPUT;

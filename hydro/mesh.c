@@ -449,7 +449,10 @@ done:
 
 void hd_mesh_set_free(hd_mesh_set *s) {
   if (!s) return;
-  for (int i = 0; i < s->n; i++) hd_mesh_free(s->item[i].mesh);
+  for (int i = 0; i < s->n; i++) {
+    hd_mesh_free(s->item[i].mesh);
+    hd_mesh_free(s->item[i].lid);
+  }
   free(s->item);
   free(s);
 }

@@ -144,6 +144,8 @@ int hd_scene_compile_mesh(const sc *c, const hd_ynode *h, const char *path, hd_m
     snprintf(mb->source, sizeof mb->source, "barge generator");
     mb->mesh = hd_barge_mesh(&d, msg, sizeof msg);
     if (!mb->mesh) return sc_fail(c, bn, ip, "%s", msg);
+    mb->lid = hd_barge_lid(&d, msg, sizeof msg);
+    if (!mb->lid) return sc_fail(c, bn, ip, "%s", msg);
   }
   if (hd_mesh_check(mb->mesh, 1e-6, msg, sizeof msg))
     return sc_fail(c, at, ip, "mesh %s: %s", mb->source, msg);

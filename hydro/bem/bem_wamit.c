@@ -24,6 +24,7 @@ int hd_bem_write_wamit(const char *root, const hd_bem_table *t, char *err, size_
       if (err && errlen) snprintf(err, errlen, "hd_bem_write_wamit: frequency %d is %g", k + 1, t->w[k]);
       return HD_EINVAL;
     }
+  int pr = (t->digits >= 1 && t->digits <= 17 ? t->digits : 13) - 1; /* %e precision */
   char path[4096];
   snprintf(path, sizeof path, "%s.1", root);
   FILE *f = fopen(path, "w");
@@ -34,15 +35,15 @@ int hd_bem_write_wamit(const char *root, const hd_bem_table *t, char *err, size_
     if (!lim[l]) continue;
     for (int i = 0; i < 6; i++)
       for (int j = 0; j < 6; j++)
-        fprintf(f, "%14.6e %5d %5d %20.12e\n", l == 0 ? -1.0 : 0.0, i + 1, j + 1,
+        fprintf(f, "%14.6e %5d %5d %.*e\n", l == 0 ? -1.0 : 0.0, i + 1, j + 1, pr,
                 lim[l][6 * i + j] / t->rho);
   }
   for (int k = 0; k < t->nw; k++) {
     double per = 2 * M_PI / t->w[k];
     for (int i = 0; i < 6; i++)
       for (int j = 0; j < 6; j++)
-        fprintf(f, "%20.12e %5d %5d %20.12e %20.12e\n", per, i + 1, j + 1,
-                t->A[36 * k + 6 * i + j] / t->rho, t->B[36 * k + 6 * i + j] / (t->rho * t->w[k]));
+        fprintf(f, "%20.12e %5d %5d %.*e %.*e\n", per, i + 1, j + 1, pr,
+                t->A[36 * k + 6 * i + j] / t->rho, pr, t->B[36 * k + 6 * i + j] / (t->rho * t->w[k]));
   }
   if (fclose(f) != 0) return open_fail(path, err, errlen);
   if (t->C) {
@@ -51,7 +52,7 @@ int hd_bem_write_wamit(const char *root, const hd_bem_table *t, char *err, size_
     if (!f) return open_fail(path, err, errlen);
     for (int i = 0; i < 6; i++)
       for (int j = 0; j < 6; j++)
-        fprintf(f, "%5d %5d %20.12e\n", i + 1, j + 1, t->C[6 * i + j] / (t->rho * t->g));
+        fprintf(f, "%5d %5d %.*e\n", i + 1, j + 1, pr, t->C[6 * i + j] / (t->rho * t->g));
     if (fclose(f) != 0) return open_fail(path, err, errlen);
   }
   if (t->nhead == 0) return HD_OK;
@@ -63,8 +64,8 @@ int hd_bem_write_wamit(const char *root, const hd_bem_table *t, char *err, size_
     for (int h = 0; h < t->nhead; h++)
       for (int i = 0; i < 6; i++) {
         double complex x = t->X[((size_t)k * t->nhead + h) * 6 + i] / (t->rho * t->g);
-        fprintf(f, "%20.12e %20.12e %5d %20.12e %20.12e %20.12e %20.12e\n", per,
-                t->head[h] * 180 / M_PI, i + 1, cabs(x), carg(x) * 180 / M_PI, creal(x), cimag(x));
+        fprintf(f, "%20.12e %20.12e %5d %.*e %.*e %.*e %.*e\n", per, t->head[h] * 180 / M_PI,
+                i + 1, pr, cabs(x), pr, carg(x) * 180 / M_PI, pr, creal(x), pr, cimag(x));
       }
   }
   if (fclose(f) != 0) return open_fail(path, err, errlen);

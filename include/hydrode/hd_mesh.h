@@ -172,6 +172,8 @@ typedef struct hd_mesh_body {
   int hydro;               /* hydro entry (index into hd_model.hydro) */
   int body;                /* body index */
   hd_mesh *mesh;           /* owned; undisplaced frame */
+  hd_mesh *lid;            /* owned: the BEM lid of a barge-generator hull (hd_barge_lid), for
+                              `hydrode bem SCENE`; NULL for a mesh file */
   int nonlinear_hydrostatics; /* 1: buoyancy from the instantaneous wetted surface (the linear C of
                                  the database was removed from the entry's stiffness) */
   int nonlinear_fk;        /* 1: Froude-Krylov over the instantaneous wetted surface */
