@@ -9,18 +9,31 @@
  *    i.e. 0.5 in units of rho 2/3 pi a^3, exact (1 % allowed: the flat
  *    panels' polyhedron is smaller than the sphere);
  *  - Hulme (1982), "The wave forces acting on a floating hemisphere undergoing
- *    forced periodic oscillations", J. Fluid Mech. 121, 443-463, Table 2
- *    (surge): A11 / (rho 2/3 pi a^3) and B11 / (rho 2/3 pi a^3 w) against
- *    K a = w^2 a / g; the values below are read from that table as transcribed
- *    in a public repository's validation script (the citation is the paper);
+ *    forced periodic oscillations", J. Fluid Mech. 121, 443-463, whose
+ *    multipole-series values are tabulated against K a = w^2 a / g as
+ *    A / (rho 2/3 pi a^3) and B / (rho 2/3 pi a^3 w):
+ *    Table 2 (surge): A11, B11 read from that table as transcribed in a public
+ *    repository's validation script;
+ *    Table 1 (heave): A33, B33 read from the transcription of Hulme's heave
+ *    table in the LHEEA (Ecole Centrale de Nantes) repository
+ *    github.com/LHEEA/Hulme_Heaving_Sphere, file comparison/HulmeResult.dat
+ *    (Y.-M. Choi's reimplementation of Hulme's series; the file is headed
+ *    "Hulme (1982) Heaving Hemisphere Radiation Force", columns kA, A, B),
+ *    including its K a = 0 row A33(0) = 0.8310 (rigid lid). The citation is
+ *    the paper. Consistency of that table with physics, checked when adopting
+ *    it: A33 -> 0.5 (the rigid-sphere value) as K a -> inf (0.4771 at K a 10,
+ *    rising), B33 -> 0 at both ends, and Kramers-Kronig at w = 0,
+ *    A33(0) - A33(inf) = (1/pi) int_0^inf b33 / (K a) d(K a): 0.3315 by
+ *    piecewise-quadratic quadrature of the table's 26 rows (b33 / K a -> 3 pi / 4
+ *    at 0 from Haskind, a power-law tail beyond 10), against 0.8310 - 0.5 =
+ *    0.331. All heave B33 at the six K a are 0.10 or more (the
+ *    largest 0.34), so the 2 % is relative everywhere, no absolute floor;
  *  - energy conservation: the damping from the pressure on the hull equals
  *    the damping from the power the radiated waves carry to infinity,
  *    B = (w rho / (pi K)) int_0^{2 pi} |C(theta)|^2 dtheta with C the
  *    far-field (Kochin) amplitude computed here from the panel potentials by
  *    Green's representation (a different integral of the solution: it tests
- *    the wave part of G and the radiation condition). For heave we found no
- *    tabulated Hulme values through our search, so heave is checked by this
- *    and by the A33(inf) limit only;
+ *    the wave part of G and the radiation condition);
  *  - excitation: the direct diffraction solution against Haskind's relation
  *    (radiation potentials only), and both against the damping by Newman's
  *    (1962) relation in deep water, B_jj = (K w / (4 pi rho g^2)) int |X_j(beta)|^2 dbeta,
@@ -108,23 +121,27 @@ static void test_limits(void **state) {
   double A[36], B[36];
   double m0 = rho * 2.0 / 3.0 * M_PI * a * a * a;
   run(m, 0.0, A, B);
-  printf("  zero frequency:     A11 %.4f A33 %.4f (units rho 2/3 pi a^3); exact A11 0.5\n",
-         A[0] / m0, A[14] / m0);
+  printf("  zero frequency:     A11 %.4f A33 %.4f (units rho 2/3 pi a^3); exact A11 0.5, "
+         "Hulme A33 0.8310\n", A[0] / m0, A[14] / m0);
   assert_true(fabs(A[0] / m0 - 0.5) < 0.01);
   assert_true(fabs(A[7] - A[0]) < 1e-6 * A[0]);
   assert_true(B[0] == 0 && B[14] == 0);
+  /* Hulme's heave table at K a = 0 (see the header) */
+  assert_true(fabs(A[14] / m0 - 0.8310) < 0.02 * 0.8310);
   run(m, INFINITY, A, B);
   printf("  infinite frequency: A11 %.4f A33 %.4f; exact A33 0.5\n", A[0] / m0, A[14] / m0);
   assert_true(fabs(A[14] / m0 - 0.5) < 0.01);
   hd_mesh_free(m);
 }
 
-/* Hulme (1982) Table 2, surge. */
+/* Hulme (1982) Table 2, surge, and Table 1, heave (sources in the header). */
 static const double hulme_ka[] = {0.1, 0.3, 0.5, 0.8, 1.2, 2.0};
 static const double hulme_A11[] = {0.5223, 0.5848, 0.6439, 0.6421, 0.4860, 0.2493};
 static const double hulme_B11[] = {0.0010, 0.0255, 0.0987, 0.2653, 0.3978, NAN /* not transcribed */};
+static const double hulme_A33[] = {0.8627, 0.7157, 0.5861, 0.4698, 0.4047, 0.3884};
+static const double hulme_B33[] = {0.1816, 0.3254, 0.3391, 0.2899, 0.2096, 0.1031};
 
-static void test_surge_hulme(void **state) {
+static void test_hulme(void **state) {
   (void)state;
   hd_mesh *m = hemisphere(a, 10, 32);
   double m0 = rho * 2.0 / 3.0 * M_PI * a * a * a;
@@ -133,10 +150,15 @@ static void test_surge_hulme(void **state) {
     run(m, hulme_ka[k], A, B);
     double w = sqrt(hulme_ka[k] * g / a);
     double an = A[0] / m0, bn = B[0] / (m0 * w);
-    printf("  Ka %.1f: A11 %.4f (Hulme %.4f), B11 %.4f (Hulme %.4f); A33 %.4f B33 %.4f\n",
-           hulme_ka[k], an, hulme_A11[k], bn, hulme_B11[k], A[14] / m0, B[14] / (m0 * w));
+    double a3 = A[14] / m0, b3 = B[14] / (m0 * w);
+    printf("  Ka %.1f: A11 %.4f (Hulme %.4f), B11 %.4f (Hulme %.4f); "
+           "A33 %.4f (Hulme %.4f, %+.2f %%), B33 %.4f (Hulme %.4f, %+.2f %%)\n",
+           hulme_ka[k], an, hulme_A11[k], bn, hulme_B11[k], a3, hulme_A33[k],
+           100 * (a3 / hulme_A33[k] - 1), b3, hulme_B33[k], 100 * (b3 / hulme_B33[k] - 1));
     assert_true(fabs(an - hulme_A11[k]) < 0.02 * hulme_A11[k]);
     if (!isnan(hulme_B11[k])) assert_true(fabs(bn - hulme_B11[k]) < 0.02 * hulme_B11[k] + 2e-4);
+    assert_true(fabs(a3 - hulme_A33[k]) < 0.02 * hulme_A33[k]);
+    assert_true(fabs(b3 - hulme_B33[k]) < 0.02 * hulme_B33[k]);
     for (int i = 0; i < 6; i++)
       for (int j = 0; j < 6; j++) {
         assert_true(fabs(A[6 * i + j] - A[6 * j + i]) <= 1e-3 * m0);
@@ -255,7 +277,7 @@ static void test_bad_input(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_limits),
-      cmocka_unit_test(test_surge_hulme),
+      cmocka_unit_test(test_hulme),
       cmocka_unit_test(test_energy),
       cmocka_unit_test(test_excitation),
       cmocka_unit_test(test_bad_input),
