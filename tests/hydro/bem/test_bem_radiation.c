@@ -17,8 +17,9 @@
  *    Table 1 (heave): A33, B33 read from the transcription of Hulme's heave
  *    table in the LHEEA (Ecole Centrale de Nantes) repository
  *    github.com/LHEEA/Hulme_Heaving_Sphere, file comparison/HulmeResult.dat
- *    (Y.-M. Choi's reimplementation of Hulme's series; the file is headed
- *    "Hulme (1982) Heaving Hemisphere Radiation Force", columns kA, A, B),
+ *    (headed "Hulme (1982) Heaving Hemisphere Radiation Force", columns kA,
+ *    A, B; Y.-M. Choi's repository plots it as "Hulme (1982)" against his own
+ *    reimplementation of the series, which is kept in another file),
  *    including its K a = 0 row A33(0) = 0.8310 (rigid lid). The citation is
  *    the paper. Consistency of that table with physics, checked when adopting
  *    it: A33 -> 0.5 (the rigid-sphere value) as K a -> inf (0.4771 at K a 10,
@@ -26,7 +27,9 @@
  *    A33(0) - A33(inf) = (1/pi) int_0^inf b33 / (K a) d(K a): 0.3315 by
  *    piecewise-quadratic quadrature of the table's 26 rows (b33 / K a -> 3 pi / 4
  *    at 0 from Haskind, a power-law tail beyond 10), against 0.8310 - 0.5 =
- *    0.331. All heave B33 at the six K a are 0.10 or more (the
+ *    0.331; and the Richardson extrapolation of this solver on 320 and 1280
+ *    panels reproduces all twelve heave values below to 1e-4 (docs/theory/bem.md).
+ *    All heave B33 at the six K a are 0.10 or more (the
  *    largest 0.34), so the 2 % is relative everywhere, no absolute floor;
  *  - energy conservation: the damping from the pressure on the hull equals
  *    the damping from the power the radiated waves carry to infinity,
