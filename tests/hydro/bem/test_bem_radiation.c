@@ -169,6 +169,14 @@ static void test_hulme(void **state) {
       }
     assert_true(B[0] >= 0 && B[14] >= 0);
   }
+  /* Surge damping at Ka = 2.0 is missing from the transcription of Table 2
+   * we could read; its Ka = 1.4 entry (A11 0.4038, B11 0.4060) gives the
+   * sixth surge damping point. */
+  double A[36], B[36], w = sqrt(1.4 * g / a);
+  run(m, 1.4, A, B);
+  printf("  Ka 1.4: A11 %.4f (Hulme 0.4038), B11 %.4f (Hulme 0.4060)\n", A[0] / m0, B[0] / (m0 * w));
+  assert_true(fabs(A[0] / m0 - 0.4038) < 0.02 * 0.4038);
+  assert_true(fabs(B[0] / (m0 * w) - 0.4060) < 0.02 * 0.4060);
   hd_mesh_free(m);
 }
 
