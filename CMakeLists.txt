@@ -59,6 +59,7 @@ set(HD_SOURCES
   hydro/mesh_io.c
   hydro/nonlinear_fk.c
   hydro/bem/green_deep.c
+  hydro/bem/green_table.c
   hydro/bem/rankine.c
   hydro/bem/bem_radiation.c
   hydro/bem/bem_wamit.c
@@ -162,6 +163,10 @@ add_executable(bench_mesh_fk bench/bench_mesh_fk.c)
 set_target_properties(bench_mesh_fk PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 target_include_directories(bench_mesh_fk PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(bench_mesh_fk PRIVATE hydrode_static m)
+add_executable(bench_green bench/bench_green.c)
+set_target_properties(bench_green PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+target_include_directories(bench_green PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(bench_green PRIVATE hydrode_static m)
 add_executable(bench_operating bench/bench_operating.c)
 set_target_properties(bench_operating PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 target_include_directories(bench_operating PRIVATE ${CMAKE_SOURCE_DIR})

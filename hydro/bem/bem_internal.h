@@ -25,6 +25,17 @@ void hd_bem_wave_integral(double X, double Y, double *F, double *FX);
 void hd_bem_green_wave(double K, const double x[3], const double xi[3], double complex *gw,
                        double complex grad[3]);
 
+/* Fast versions of hd_bem_wave_integral and hd_bem_green_wave (green_table.c),
+ * same arguments and meaning, for the solver's N^2 calls per frequency: the
+ * logarithmic part near the origin in closed form, tabulated smooth
+ * remainders (bicubic, built once at first use, thread-safe), the far-field
+ * expansion beyond sqrt(X^2 + Y^2) = 20. Error below 1e-6 max(1, |F|) in F
+ * and dF/dX (docs/theory/bem.md). Y < 0 is taken as 0; at X = Y = 0 F is
+ * +infinity. */
+void hd_bem_wave_integral_fast(double X, double Y, double *F, double *FX);
+void hd_bem_green_wave_fast(double K, const double x[3], const double xi[3], double complex *gw,
+                            double complex grad[3]);
+
 /* Exact integrals over the flat polygon with nv (3 or 4) vertices v[3 k + c]
  * (m) of 1/|p - q| (m) and of its gradient with respect to p (dimensionless),
  * p the field point (Newman 1986's closed forms: edge logarithms plus the
