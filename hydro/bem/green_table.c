@@ -272,15 +272,14 @@ static inline void ensure_tables(void) {
   if (!atomic_load_explicit(&built, memory_order_acquire)) pthread_once(&once, build_tables);
 }
 
-/* F and dF/dX at X >= 0, Y >= 0; also returns e^-Y, J0(X), J1(X) and rho,
- * which the Green function needs too. Always inlined: through pointers its
+/* F and dF/dX at X >= 0, Y >= 0, rho = sqrt(X^2 + Y^2); also returns e^-Y,
+ * J0(X) and J1(X), which the Green function needs too. Always inlined: through pointers its
  * six results cost a tenth of the call. NaN in gives NaN out (the table
  * indices are clamped). */
 static inline __attribute__((always_inline)) void
-wave_integral_fast(double X, double Y, double *F, double *FX, double *eYo, double *J0o,
-                   double *J1o, double *rhoo) {
-  double rho = sqrt(X * X + Y * Y), eY = exp(-Y), J0, J1;
-  *rhoo = rho;
+wave_integral_fast(double X, double Y, double rho, double *F, double *FX, double *eYo,
+                   double *J0o, double *J1o) {
+  double eY = exp(-Y), J0, J1;
   *eYo = eY;
   if (rho <= RHO_IN) {
     bessel(X, &J0, &J1, NULL);
@@ -319,25 +318,28 @@ wave_integral_fast(double X, double Y, double *F, double *FX, double *eYo, doubl
 
 void hd_bem_wave_integral_fast(double X, double Y, double *F, double *FX) {
   ensure_tables();
-  double eY, J0, J1, rho;
+  double eY, J0, J1;
   /* F is even in X, dF/dX odd */
-  wave_integral_fast(fabs(X), Y < 0 ? 0 : Y, F, FX, &eY, &J0, &J1, &rho);
+  double ax = fabs(X);
+  Y = Y < 0 ? 0 : Y;
+  wave_integral_fast(ax, Y, sqrt(ax * ax + Y * Y), F, FX, &eY, &J0, &J1);
   if (X < 0) *FX = -*FX;
 }
 
 void hd_bem_green_wave_fast(double K, const double x[3], const double xi[3], double complex *gw,
                             double complex grad[3]) {
   ensure_tables();
-  double dx = x[0] - xi[0], dy = x[1] - xi[1];
-  double R = sqrt(dx * dx + dy * dy);
-  double X = K * R, Y = -K * (x[2] + xi[2]);
+  double dx = x[0] - xi[0], dy = x[1] - xi[1], dz = x[2] + xi[2] < 0 ? x[2] + xi[2] : 0;
+  /* R and rho side by side rather than one after the other */
+  double R2 = dx * dx + dy * dy, R = sqrt(R2), rho = K * sqrt(R2 + dz * dz);
+  double X = K * R, Y = -K * dz;
   if (K == 0) { /* no waves (omega = 0): Gw = 0, not 0 times the infinite F(0, 0) */
     *gw = 0;
     if (grad) grad[0] = grad[1] = grad[2] = 0;
     return;
   }
-  double F, FX, eY, J0, J1, rho;
-  wave_integral_fast(X, Y < 0 ? 0 : Y, &F, &FX, &eY, &J0, &J1, &rho);
+  double F, FX, eY, J0, J1;
+  wave_integral_fast(X, Y, rho, &F, &FX, &eY, &J0, &J1);
   double k2 = 2.0 * K, pk2 = 2.0 * M_PI * K * eY;
   *gw = CMPLX(k2 * F, pk2 * J0);
   if (!grad) return;
