@@ -329,7 +329,7 @@ void hd_bem_wave_integral_fast(double X, double Y, double *F, double *FX) {
 void hd_bem_green_wave_fast(double K, const double x[3], const double xi[3], double complex *gw,
                             double complex grad[3]) {
   ensure_tables();
-  double dx = x[0] - xi[0], dy = x[1] - xi[1], dz = x[2] + xi[2] < 0 ? x[2] + xi[2] : 0;
+  double dx = x[0] - xi[0], dy = x[1] - xi[1], dz = x[2] + xi[2] > 0 ? 0 : x[2] + xi[2];
   /* R and rho side by side rather than one after the other */
   double R2 = dx * dx + dy * dy, R = sqrt(R2), rho = K * sqrt(R2 + dz * dz);
   double X = K * R, Y = -K * dz;

@@ -139,11 +139,13 @@ static void test_structured(void **state) {
     check_point(&edge, 20.0, k * 0.01);
     check_point(&edge, k * 0.01, 20.0);
   }
+  /* the end of the Bessel table, X = 200, and beyond */
+  for (int k = 0; k <= 2000; k++) check_point(&edge, 195 + k * 0.005, (k % 5) * 0.01);
   for (int a = 0; a <= 400; a++)
     for (int b = 0; b <= 100; b++) check_point(&grid, (a + 0.5) * 0.05, (b + 0.5) * 0.03);
   report("free surface Y = 0", &surf);
   report("vertical axis X = 0", &axis);
-  report("rho = 3, 20 (+-1e-9, 1e-4), X|Y = 20", &edge);
+  report("rho = 3, 20 (+-1e-9, 1e-4), X|Y = 20, X = 200", &edge);
   report("lattice of midpoints", &grid);
 }
 
@@ -233,7 +235,8 @@ static void test_limits(void **state) {
 static void test_green(void **state) {
   (void)state;
   /* Random pairs in a 60 x 60 x 20 m box below the surface (and some on it),
-   * K from 0.004 to 1.6 1/m, plus the same-column and the coincident-point cases:
+   * K from 0.004 to 1.6 1/m, plus the same-column, nearly coincident and
+   * K R ~ 200 cases:
    * the error of Gw / 2K and of grad Gw / 2K^2 relative to max(1, |value|). */
   double egw = 0, egr = 0;
   long n = 0;
@@ -249,6 +252,10 @@ static void test_green(void **state) {
     if (kind == 2) x[2] = 0;                         /* field point on the surface */
     if (kind == 3) x[2] = xi[2] = -0.01 * uniform(); /* both just below */
     if (kind == 4) xi[0] = x[0] + 1e-3, xi[1] = x[1], xi[2] = x[2]; /* 1 mm apart */
+    if (kind == 5) { /* K R across the end of the Bessel table, X = 200 */
+      K = 1.6;
+      x[0] = -30, x[1] = 30 * uniform(), xi[0] = 30, xi[1] = x[1] + 95 * uniform() - 47.5;
+    }
     double complex gw, gwf, g[3], gf[3];
     hd_bem_green_wave(K, x, xi, &gw, g);
     hd_bem_green_wave_fast(K, x, xi, &gwf, gf);
