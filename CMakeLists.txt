@@ -61,6 +61,9 @@ set(HD_SOURCES
   hydro/bem/green_deep.c
   hydro/bem/rankine.c
   hydro/bem/bem_radiation.c
+  hydro/bem/bem_solver.c
+  hydro/bem/bem_symmetry.c
+  hydro/bem/bem_lid.c
   hydro/bem/bem_wamit.c
   mooring/catenary.c
   mooring/lumped.c
@@ -162,6 +165,10 @@ add_executable(bench_mesh_fk bench/bench_mesh_fk.c)
 set_target_properties(bench_mesh_fk PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 target_include_directories(bench_mesh_fk PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(bench_mesh_fk PRIVATE hydrode_static m)
+add_executable(bench_bem bench/bench_bem.c)
+set_target_properties(bench_bem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+target_include_directories(bench_bem PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(bench_bem PRIVATE hydrode_static m)
 add_executable(bench_operating bench/bench_operating.c)
 set_target_properties(bench_operating PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 target_include_directories(bench_operating PRIVATE ${CMAKE_SOURCE_DIR})

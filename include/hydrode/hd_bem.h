@@ -1,13 +1,18 @@
 /* hydrode — the panel boundary-element solver (hydro/bem/): linear radiation
- * at zero forward speed in water of infinite depth, by a constant-strength
- * source distribution on flat panels (docs/theory/bem.md).
+ * and diffraction at zero forward speed in water of infinite depth, by
+ * Green's identity for the potential on flat constant panels
+ * (docs/theory/bem.md), with an optional interior lid against irregular
+ * frequencies and the mesh's symmetry planes x = 0 and y = 0.
  *
  * Time factor exp(-i w t) inside; the results are real coefficients
  * (added mass, damping) in the hydro database's conventions (DOF order surge,
  * sway, heave, roll, pitch, yaw; moments about def.ref). The mesh is the
  * wetted surface of one rigid body in the undisplaced frame, normals out of
  * the hull (hd_mesh.h); panels entirely at or above z = 0 (deck, sides above
- * water) are ignored, a panel crossing z = 0 is an error. Engine-free. */
+ * water) are ignored, a panel crossing z = 0 is an error. Panels with every
+ * vertex at z = 0 are LID panels: they cover the hull's interior waterplane
+ * and remove the irregular frequencies (extended boundary integral equation;
+ * their orientation does not matter). Engine-free. */
 #ifndef HYDRODE_HD_BEM_H
 #define HYDRODE_HD_BEM_H
 
@@ -25,10 +30,66 @@ typedef struct hd_bem_def {
   double near;   /* source panels closer than near x their diameter to a collocation point get
                     the wave term by 2x2 (3-point) Gauss quadrature, farther ones by their centroid;
                     default 4 */
+  int lid;       /* 1: use the mesh's lid panels (all vertices at z = 0) against irregular
+                    frequencies; 0: ignore them like the other panels out of the water. Default 1 */
+  int symmetry;  /* 1: solve 2 or 4 smaller systems when the mesh (hull and lid) is symmetric about
+                    x = 0 and/or y = 0 (detected from the geometry, 1e-9 of its size); 0: always the
+                    full system. Default 1 */
 } hd_bem_def;
 
-/* rho 1025, g 9.81, ref at the origin, near 4. */
+/* rho 1025, g 9.81, ref at the origin, near 4, lid 1, symmetry 1. */
 hd_bem_def hd_bem_default(void);
+
+/* ---- the reusable solver ------------------------------------------------- */
+
+/* Everything that does not depend on the frequency (panel geometry, symmetry,
+ * the exact Rankine integrals 1/r and 1/r1 for every collocation point and
+ * panel, as real matrices) is computed once by hd_bem_solver_create; the
+ * solver is read-only afterwards, so hd_bem_solver_solve may run concurrently from
+ * several threads on one solver (each call allocates its own work arrays). */
+typedef struct hd_bem_solver hd_bem_solver;
+
+/* Build the solver of mesh m (copied: m may be freed afterwards) with def.
+ * Returns 0 and *out, or HD_EINVAL with a message (NULL mesh, a panel
+ * crossing the waterline, a degenerate panel, no wetted panel, bad def) or
+ * HD_ENOMEM. */
+int hd_bem_solver_create(const hd_mesh *m, const hd_bem_def *def, hd_bem_solver **out, char *err,
+                         size_t errlen);
+void hd_bem_solver_free(hd_bem_solver *s); /* accepts NULL */
+
+#define HD_BEM_SYM_X 1 /* symmetric about the plane x = 0 */
+#define HD_BEM_SYM_Y 2 /* symmetric about the plane y = 0 */
+
+typedef struct hd_bem_info {
+  int npanel;             /* wetted hull panels (unknown potentials) */
+  int nlid;               /* lid panels in use (unknown source strengths); 0 without */
+  int symmetry;           /* planes used: HD_BEM_SYM_X | HD_BEM_SYM_Y, 0 none */
+  int nsystem;            /* linear systems per frequency: 1, 2 or 4 */
+  int nunknown;           /* unknowns of each system */
+  size_t bytes_shared;    /* bytes held by the solver (the cached Rankine matrices dominate) */
+  size_t bytes_per_solve; /* bytes one hd_bem_solver_solve call allocates with nhead headings */
+} hd_bem_info;
+
+/* Sizes of the solver and of one solve with nhead headings (0: radiation
+ * only): what a caller running several solves at once needs for a memory
+ * estimate. Returns 0 or HD_EINVAL (NULL argument, nhead < 0). */
+int hd_bem_solver_info(const hd_bem_solver *s, int nhead, hd_bem_info *out);
+
+/* One frequency omega (rad/s): added mass A and damping B (6x6 row-major,
+ * as hd_bem_radiation), excitation X, its Froude-Krylov part X_fk and the
+ * Haskind check X_haskind ([nhead][6], as hd_bem_excitation) for nhead
+ * headings heading[h] (rad), and the radiation potentials phi (6 x
+ * m->npanel, as hd_bem_radiation_potential). Any output may be NULL; the
+ * excitation is computed when nhead > 0 and one of X, X_fk, X_haskind is
+ * given. omega = 0 and omega = INFINITY give the limits of A (B = 0) and phi;
+ * excitation needs a finite omega > 0. Returns 0, HD_EINVAL with a message
+ * (bad omega, headings), HD_ENOMEM, or HD_ENUMERIC (singular system). */
+int hd_bem_solver_solve(const hd_bem_solver *s, double omega, int nhead, const double *heading,
+                        double A[36], double B[36], double _Complex *X, double _Complex *X_fk,
+                        double _Complex *X_haskind, double _Complex *phi, char *err,
+                        size_t errlen);
+
+/* ---- one-call forms (each builds and frees a solver) ------------------------ */
 
 /* Added mass A (6x6 row-major, kg, kg m, kg m^2) and radiation damping B
  * (6x6, kg/s ...) at radian frequency omega (rad/s). omega = 0 gives the
@@ -42,7 +103,7 @@ int hd_bem_radiation(const hd_mesh *m, const hd_bem_def *def, double omega, doub
 
 /* The radiation potentials themselves: phi[6 p + k] (m^2/s per unit velocity
  * of DOF k, per unit angular velocity for k >= 3: m^3/s) at the centroid of
- * mesh panel p, 0 for panels above water; time factor exp(-i w t), so the
+ * mesh panel p, 0 for panels above water and lid panels; time factor exp(-i w t), so the
  * pressure is i w rho phi. phi holds 6 x m->npanel values. Same errors as
  * hd_bem_radiation; omega 0 or INFINITY give the real limit potentials. */
 int hd_bem_radiation_potential(const hd_mesh *m, const hd_bem_def *def, double omega,

@@ -1,0 +1,511 @@
+/* The reusable BEM solver (hd_bem.h): Green's identity for the potential on
+ * constant flat panels, collocated at the centroids (docs/theory/bem.md),
+ *   2 pi phi_i - sum_j phi_j int_{S_j} dG/dn_xi dS + sum_l sigma_l int_{L_l} G dS
+ *       = -sum_j (dphi/dn)_j int_{S_j} G dS
+ * at each wetted centroid x_i, and the same without the free term 2 pi phi_i
+ * at each lid centroid (a point outside the fluid: the extended boundary
+ * integral equation, sigma the lid's source strength, 0 for exact data).
+ * G = 1/r + 1/r1 + Gw; n into the fluid.
+ *
+ * What is frequency-independent is done once at create: the panels, the
+ * symmetry group (bem_symmetry.c) and the exact Rankine integrals of
+ * 1/r + 1/r1 for every (representative centroid, representative panel) pair,
+ * summed over the panel's mirror images with each parity's signs, kept as
+ * real matrices. A solve adds the wave part (Gauss points on near panels,
+ * the centroid on far ones), forms one complex system per parity and solves
+ * it by LU (zgesv) with the six radiation and the diffraction right-hand
+ * sides. The solver is read-only after create; every solve allocates its
+ * own work arrays, so solves may run in parallel threads. */
+#include <hydrode/hd_bem.h>
+#include <hydrode/hd_error.h>
+
+#include "hydro/bem/bem_solver.h"
+
+#include <complex.h>
+#include <lapacke.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+static int fail(char *err, size_t errlen, int rc, const char *fmt, ...) {
+  if (err && errlen) {
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err, errlen, fmt, ap);
+    va_end(ap);
+  }
+  return rc;
+}
+
+static double now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+/* Gauss points: 2x2 on the bilinear quadrilateral, the 3-point interior rule
+ * on a triangle; weights include the area Jacobian. Neither rule has a point
+ * at the centroid (the lid's log-singular self term relies on it). */
+static void panel_gauss(bem_panel *p) {
+  if (p->nv == 3) {
+    static const double b[3][3] = {{2.0 / 3, 1.0 / 6, 1.0 / 6}, {1.0 / 6, 2.0 / 3, 1.0 / 6},
+                                   {1.0 / 6, 1.0 / 6, 2.0 / 3}};
+    p->nq = 3;
+    for (int g = 0; g < 3; g++) {
+      for (int c = 0; c < 3; c++)
+        p->q[g][c] = b[g][0] * p->v[c] + b[g][1] * p->v[3 + c] + b[g][2] * p->v[6 + c];
+      p->qw[g] = p->area / 3.0;
+    }
+    return;
+  }
+  const double gx = 1.0 / sqrt(3.0);
+  p->nq = 4;
+  double wsum = 0;
+  for (int g = 0; g < 4; g++) {
+    double u = (g & 1) ? gx : -gx, w = (g & 2) ? gx : -gx;
+    double N[4] = {0.25 * (1 - u) * (1 - w), 0.25 * (1 + u) * (1 - w), 0.25 * (1 + u) * (1 + w),
+                   0.25 * (1 - u) * (1 + w)};
+    double du[3], dw[3];
+    for (int c = 0; c < 3; c++) {
+      p->q[g][c] = 0;
+      for (int k = 0; k < 4; k++) p->q[g][c] += N[k] * p->v[3 * k + c];
+      du[c] = 0.25 * ((1 - w) * (p->v[3 + c] - p->v[c]) + (1 + w) * (p->v[6 + c] - p->v[9 + c]));
+      dw[c] = 0.25 * ((1 - u) * (p->v[9 + c] - p->v[c]) + (1 + u) * (p->v[6 + c] - p->v[3 + c]));
+    }
+    double cr[3] = {du[1] * dw[2] - du[2] * dw[1], du[2] * dw[0] - du[0] * dw[2],
+                    du[0] * dw[1] - du[1] * dw[0]};
+    p->qw[g] = sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
+    wsum += p->qw[g];
+  }
+  /* Scale so the rule integrates 1 to the flat panel's area exactly. */
+  for (int g = 0; g < 4; g++) p->qw[g] *= p->area / wsum;
+}
+
+/* Fill panel q from mesh panel p; lid panels are snapped to z = 0 exactly. */
+static int make_panel(const hd_mesh *m, int p, int lid, bem_panel *q, char *err, size_t errlen) {
+  int nv = hd_mesh_panel_nv(m, p);
+  q->nv = nv;
+  q->mesh_index = p;
+  q->lid = lid;
+  for (int k = 0; k < nv; k++) {
+    int iv = m->v[4 * p + k];
+    double z = lid ? 0.0 : m->z[iv];
+    q->v[3 * k] = q->vimg[3 * k] = m->x[iv];
+    q->v[3 * k + 1] = q->vimg[3 * k + 1] = m->y[iv];
+    q->v[3 * k + 2] = z;
+    q->vimg[3 * k + 2] = -z;
+  }
+  hd_mesh_panel_geometry(m, p, q->n, &q->area, q->c);
+  if (lid) q->c[2] = 0.0;
+  q->diam = 0;
+  for (int k = 0; k < nv; k++) {
+    double d = 0;
+    for (int c = 0; c < 3; c++) d += (q->v[3 * k + c] - q->c[c]) * (q->v[3 * k + c] - q->c[c]);
+    if (2 * sqrt(d) > q->diam) q->diam = 2 * sqrt(d);
+  }
+  if (!(q->area > 0))
+    return fail(err, errlen, HD_EINVAL, "panel %d is degenerate (area %g m^2)", p + 1, q->area);
+  panel_gauss(q);
+  return HD_OK;
+}
+
+/* Wetted panels first, then lid panels (when def->lid). */
+static int collect_panels(hd_bem_solver *s, const hd_mesh *m, char *err, size_t errlen) {
+  s->P = malloc(sizeof *s->P * (m->npanel > 0 ? m->npanel : 1));
+  if (!s->P) return HD_ENOMEM;
+  char *kind = calloc(m->npanel > 0 ? m->npanel : 1, 1); /* 1 wetted, 2 lid */
+  if (!kind) return HD_ENOMEM;
+  int nw = 0, nl = 0;
+  for (int p = 0; p < m->npanel; p++) {
+    int nv = hd_mesh_panel_nv(m, p);
+    double zmin = INFINITY, zmax = -INFINITY;
+    for (int k = 0; k < nv; k++) {
+      double z = m->z[m->v[4 * p + k]];
+      if (z < zmin) zmin = z;
+      if (z > zmax) zmax = z;
+    }
+    double tol = 1e-9 * (1.0 + fabs(zmin));
+    if (zmin >= -tol) { /* at or above the free surface */
+      if (s->def.lid && zmax <= tol) {
+        kind[p] = 2;
+        nl++;
+      }
+      continue;
+    }
+    if (zmax > tol) {
+      free(kind);
+      return fail(err, errlen, HD_EINVAL,
+                  "panel %d crosses the waterline (z from %g to %g m): the BEM mesh must have a "
+                  "grid line at z = 0",
+                  p + 1, zmin, zmax);
+    }
+    kind[p] = 1;
+    nw++;
+  }
+  if (nw == 0) {
+    free(kind);
+    return fail(err, errlen, HD_EINVAL, "the mesh has no panel below the waterline");
+  }
+  int iw = 0, il = nw, rc = HD_OK;
+  for (int p = 0; p < m->npanel && !rc; p++) {
+    if (kind[p] == 1) rc = make_panel(m, p, 0, &s->P[iw++], err, errlen);
+    else if (kind[p] == 2) rc = make_panel(m, p, 1, &s->P[il++], err, errlen);
+  }
+  free(kind);
+  s->nw = nw;
+  s->nl = nl;
+  s->np = nw + nl;
+  return rc;
+}
+
+/* The cached Rankine matrices (see bem_solver.h). The kernels depend on
+ * x - xi (1/r) or on R and z + zeta (1/r1), so grad_xi = -grad_x, resp.
+ * diag(-1, -1, 1) grad_x; the dipole entry -grad_xi G . n is
+ * g0 . n + (g1x nx + g1y ny - g1z nz) with g0, g1 the gradients in x. */
+static void rankine_cache(hd_bem_solver *s) {
+  int nr = s->nr, ng = s->ng;
+  for (int i = 0; i < nr; i++) {
+    const double *x = s->P[s->img[i * ng]].c;
+    for (int j = 0; j < nr; j++) {
+      double sv[4], dv[4];
+      for (int r = 0; r < ng; r++) {
+        const bem_panel *p = &s->P[s->img[j * ng + r]];
+        double s0, g0[3], s1, g1[3];
+        hd_bem_rankine_panel(p->v, p->nv, x, &s0, g0);
+        if (p->lid) { /* in z = 0: the image is the panel itself; no dipole */
+          sv[r] = 2.0 * s0;
+          dv[r] = 0.0;
+          continue;
+        }
+        hd_bem_rankine_panel(p->vimg, p->nv, x, &s1, g1);
+        sv[r] = s0 + s1;
+        dv[r] = g0[0] * p->n[0] + g0[1] * p->n[1] + g0[2] * p->n[2] + g1[0] * p->n[0] +
+                g1[1] * p->n[1] - g1[2] * p->n[2];
+      }
+      /* Each distinct panel of the orbit once: a panel fixed by part of the
+       * group appears nstab times in the sum. */
+      double inv = 1.0 / bem_nstab(s, j);
+      for (int ps = 0; ps < ng; ps++) {
+        double a = 0, b = 0;
+        for (int r = 0; r < ng; r++) {
+          int chi = bem_chi(s->elem[ps], s->elem[r]);
+          a += chi * sv[r];
+          b += chi * dv[r];
+        }
+        size_t k = ((size_t)ps * nr + i) * nr + j;
+        s->S[k] = a * inv;
+        s->D[k] = b * inv;
+      }
+    }
+  }
+}
+
+int hd_bem_solver_create(const hd_mesh *m, const hd_bem_def *def, hd_bem_solver **out, char *err,
+                         size_t errlen) {
+  if (out) *out = NULL;
+  if (!m || !def || !out) return fail(err, errlen, HD_EINVAL, "NULL mesh, definition or output");
+  if (!(def->rho > 0) || !(def->g > 0) || !(def->near >= 0) ||
+      isnan(def->ref[0] + def->ref[1] + def->ref[2]) || isinf(def->ref[0] + def->ref[1] + def->ref[2]))
+    return fail(err, errlen, HD_EINVAL, "bad BEM definition (rho %g, g %g, near %g)", def->rho,
+                def->g, def->near);
+  hd_bem_solver *s = calloc(1, sizeof *s);
+  if (!s) return HD_ENOMEM;
+  s->def = *def;
+  s->npanel_mesh = m->npanel;
+  /* The tabulated wave term (hd_bem_green_wave_fast, hydro/bem/green_table.c)
+   * has the same signature: this is the one place to switch. */
+  s->green = hd_bem_green_wave;
+  int rc = collect_panels(s, m, err, errlen);
+  if (!rc) rc = bem_symmetry_setup(s, def->symmetry);
+  if (!rc) {
+    size_t nn = (size_t)s->ng * s->nr * s->nr;
+    s->S = malloc(sizeof *s->S * nn);
+    s->D = malloc(sizeof *s->D * nn);
+    if (!s->S || !s->D) rc = HD_ENOMEM;
+  }
+  if (rc) {
+    if (rc == HD_ENOMEM) fail(err, errlen, rc, "out of memory building the BEM solver");
+    hd_bem_solver_free(s);
+    return rc;
+  }
+  rankine_cache(s);
+  *out = s;
+  return HD_OK;
+}
+
+void hd_bem_solver_free(hd_bem_solver *s) {
+  if (!s) return;
+  free(s->P);
+  free(s->img);
+  free(s->stab);
+  free(s->S);
+  free(s->D);
+  free(s);
+}
+
+static size_t per_solve_bytes(const hd_bem_solver *s, int nhead, int nunk) {
+  size_t nc = 6 + (size_t)nhead, ng = s->ng, nw = s->nw;
+  size_t b = ng * nunk * nunk * sizeof(double complex); /* system matrices */
+  b += ng * nunk * nc * sizeof(double complex);         /* right-hand sides, solutions */
+  b += ng * (size_t)s->nrw * nc * sizeof(double complex); /* projected normal velocities */
+  b += 2 * nw * nc * sizeof(double complex);            /* normal velocities, potentials */
+  b += nw * (nhead ? nhead : 1) * sizeof(double complex) + nw * 6 * sizeof(double);
+  b += nunk * sizeof(lapack_int);
+  return b;
+}
+
+int hd_bem_solver_info(const hd_bem_solver *s, int nhead, hd_bem_info *out) {
+  if (!s || !out || nhead < 0) return HD_EINVAL;
+  out->npanel = s->nw;
+  out->nlid = s->nl;
+  out->symmetry = s->sym;
+  out->nsystem = s->ng;
+  out->nunknown = s->nr;
+  out->bytes_shared = sizeof *s + sizeof *s->P * (size_t)s->np + sizeof *s->img * (size_t)s->nr * s->ng +
+                      2 * sizeof(double) * (size_t)s->ng * s->nr * s->nr;
+  out->bytes_per_solve = per_solve_bytes(s, nhead, s->nr);
+  return HD_OK;
+}
+
+/* The wave part integrated over panel p seen from x: its value int Gw dS
+ * (sw) and, when dw is given, the dipole term -int grad_xi Gw . n dS. With x
+ * and p both on the lid (z = 0, Y = 0) the wave part has the singularity
+ * -2K ln R (from Y0(KR)): on near panels it is subtracted at the Gauss
+ * points and integrated exactly (hd_bem_log_panel). */
+static void wave_panel(const hd_bem_solver *s, double K, const double x[3], int xlid,
+                       const bem_panel *p, double complex *sw, double complex *dw) {
+  double d2 = 0;
+  for (int c = 0; c < 3; c++) d2 += (x[c] - p->c[c]) * (x[c] - p->c[c]);
+  int nq = d2 < s->def.near * s->def.near * p->diam * p->diam ? p->nq : 1;
+  int logsub = xlid && p->lid && nq > 1;
+  double complex a = 0, b = 0;
+  for (int q = 0; q < nq; q++) {
+    const double *xq = nq == 1 ? p->c : p->q[q];
+    double wq = nq == 1 ? p->area : p->qw[q];
+    double complex gw, gg[3];
+    s->green(K, x, xq, &gw, dw ? gg : NULL);
+    if (logsub) gw += 2.0 * K * log(hypot(x[0] - xq[0], x[1] - xq[1]));
+    a += wq * gw;
+    if (dw) b += wq * (gg[0] * p->n[0] + gg[1] * p->n[1] - gg[2] * p->n[2]);
+  }
+  if (logsub) a -= 2.0 * K * hd_bem_log_panel(p->v, p->nv, x);
+  *sw = a;
+  if (dw) *dw = b;
+}
+
+int bem_solve_timed(const hd_bem_solver *s, double omega, int nhead, const double *heading,
+                    double A[36], double B[36], double complex *X, double complex *X_fk,
+                    double complex *X_haskind, double complex *phi, bem_timing *tm, char *err,
+                    size_t errlen) {
+  double t_start = now();
+  if (tm) memset(tm, 0, sizeof *tm);
+  if (!s) return fail(err, errlen, HD_EINVAL, "NULL solver");
+  if (!(omega >= 0)) return fail(err, errlen, HD_EINVAL, "bad omega %g rad/s", omega);
+  int want_x = nhead > 0 && (X || X_fk || X_haskind);
+  if (nhead < 0 || (want_x && !heading))
+    return fail(err, errlen, HD_EINVAL, "bad heading list (%d headings)", nhead);
+  if (want_x && (!(omega > 0) || isinf(omega)))
+    return fail(err, errlen, HD_EINVAL, "excitation needs a finite omega > 0 (got %g)", omega);
+  int nh = want_x ? nhead : 0;
+  for (int h = 0; h < nh; h++)
+    if (!isfinite(heading[h])) return fail(err, errlen, HD_EINVAL, "heading %d is not finite", h + 1);
+  const hd_bem_def *def = &s->def;
+  int inf = isinf(omega);
+  double K = inf ? 0.0 : omega * omega / def->g;
+  int ng = s->ng, nr = s->nr, nw = s->nw;
+  /* At infinite frequency G vanishes on z = 0, so lid sources do nothing
+   * (and no irregular frequency exists): the lid is left out. */
+  int nu = inf ? s->nrw : nr;
+  int nrw = s->nrw, nc = 6 + nh;
+  size_t nn = (size_t)nu * nu;
+  double complex *M = malloc(sizeof *M * nn * ng);
+  double complex *rhs = calloc((size_t)ng * nu * nc, sizeof *rhs);
+  double complex *qs = malloc(sizeof *qs * (size_t)ng * nrw * nc);
+  double complex *q = malloc(sizeof *q * (size_t)nw * nc);
+  double complex *sol = malloc(sizeof *sol * (size_t)nw * nc);
+  double complex *phiI = malloc(sizeof *phiI * (size_t)nw * (nh ? nh : 1));
+  double *nrm = malloc(sizeof *nrm * (size_t)nw * 6);
+  lapack_int *piv = malloc(sizeof *piv * nu);
+  int rc = HD_OK;
+  if (!M || !rhs || !qs || !q || !sol || !phiI || !nrm || !piv) {
+    rc = fail(err, errlen, HD_ENOMEM, "out of memory for the BEM system (%d unknowns)", nu);
+    goto done;
+  }
+  /* Normal velocities: the six radiation problems, then one diffraction
+   * problem per heading (the incident wave of unit amplitude travelling to
+   * heading b, e^{-i w t}: phi_I = -i g / w e^{K z} e^{i K (x cos b + y sin b)},
+   * whose normal velocity the diffraction potential cancels). */
+  for (int i = 0; i < nw; i++) {
+    const bem_panel *p = &s->P[i];
+    double r[3] = {p->c[0] - def->ref[0], p->c[1] - def->ref[1], p->c[2] - def->ref[2]};
+    double *g = nrm + 6 * i;
+    for (int c = 0; c < 3; c++) g[c] = p->n[c];
+    g[3] = r[1] * p->n[2] - r[2] * p->n[1];
+    g[4] = r[2] * p->n[0] - r[0] * p->n[2];
+    g[5] = r[0] * p->n[1] - r[1] * p->n[0];
+    for (int k = 0; k < 6; k++) q[(size_t)nc * i + k] = g[k];
+    for (int h = 0; h < nh; h++) {
+      double cb = cos(heading[h]), sb = sin(heading[h]);
+      double complex pI =
+          -I * def->g / omega * cexp(K * p->c[2] + I * K * (p->c[0] * cb + p->c[1] * sb));
+      double complex dn = pI * K * (p->n[2] + I * (p->n[0] * cb + p->n[1] * sb));
+      phiI[(size_t)nh * i + h] = pI;
+      q[(size_t)nc * i + 6 + h] = -dn;
+    }
+  }
+  /* Parity parts of the normal velocities on the wetted representatives. */
+  for (int ps = 0; ps < ng; ps++)
+    for (int j = 0; j < nrw; j++)
+      for (int k = 0; k < nc; k++) {
+        double complex a = 0;
+        for (int r = 0; r < ng; r++)
+          a += bem_chi(s->elem[ps], s->elem[r]) * q[(size_t)nc * s->img[j * ng + r] + k];
+        qs[((size_t)ps * nrw + j) * nc + k] = a / ng;
+      }
+  double t_wave = 0, t_rank = 0;
+  for (int i = 0; i < nu; i++) {
+    const double *x = s->P[s->img[i * ng]].c;
+    int xlid = i >= nrw;
+    for (int j = 0; j < nu; j++) {
+      int wet = j < nrw;
+      double inv = 1.0 / bem_nstab(s, j);
+      double complex ws[4] = {0}, wd[4] = {0};
+      if (K > 0) {
+        double t0 = tm ? now() : 0;
+        for (int r = 0; r < ng; r++) {
+          double complex sw, dw = 0;
+          wave_panel(s, K, x, xlid, &s->P[s->img[j * ng + r]], &sw, wet ? &dw : NULL);
+          for (int ps = 0; ps < ng; ps++) {
+            int chi = bem_chi(s->elem[ps], s->elem[r]);
+            ws[ps] += chi * sw;
+            wd[ps] += chi * dw;
+          }
+        }
+        if (tm) t_wave += now() - t0;
+      } else if (inf) {
+        /* phi = 0 on z = 0: the odd image, G = 1/r - 1/r1 = (1/r + 1/r1) - 2/r1. */
+        double t0 = tm ? now() : 0;
+        for (int r = 0; r < ng; r++) {
+          const bem_panel *p = &s->P[s->img[j * ng + r]];
+          double s1, g1[3];
+          hd_bem_rankine_panel(p->vimg, p->nv, x, &s1, g1);
+          double d1 = g1[0] * p->n[0] + g1[1] * p->n[1] - g1[2] * p->n[2];
+          for (int ps = 0; ps < ng; ps++) {
+            int chi = bem_chi(s->elem[ps], s->elem[r]);
+            ws[ps] -= 2.0 * chi * s1;
+            wd[ps] -= 2.0 * chi * d1;
+          }
+        }
+        if (tm) t_rank += now() - t0;
+      }
+      for (int ps = 0; ps < ng; ps++) {
+        size_t ck = ((size_t)ps * nr + i) * nr + j;
+        double complex *Mij = &M[nn * ps + (size_t)i * nu + j];
+        ws[ps] *= inv;
+        wd[ps] *= inv;
+        if (!wet) {
+          *Mij = s->S[ck] + ws[ps];
+          continue;
+        }
+        *Mij = s->D[ck] + wd[ps] + (i == j ? 2.0 * M_PI : 0.0);
+        double complex st = s->S[ck] + ws[ps];
+        const double complex *qj = qs + ((size_t)ps * nrw + j) * nc;
+        double complex *ri = rhs + ((size_t)ps * nu + i) * nc;
+        for (int k = 0; k < nc; k++) ri[k] -= st * qj[k];
+      }
+    }
+  }
+  /* A representative fixed by a reflection odd in parity ps (a panel across
+   * the plane) has no part in it: its row becomes phi_s = 0 (its column is
+   * 0 already, the images cancelling). */
+  for (int ps = 0; ps < ng; ps++)
+    for (int i = 0; i < nu; i++)
+      if (!bem_alive(s, ps, i)) {
+        double complex *row = M + nn * ps + (size_t)i * nu;
+        for (int j = 0; j < nu; j++) row[j] = i == j;
+        for (int k = 0; k < nc; k++) rhs[((size_t)ps * nu + i) * nc + k] = 0;
+      }
+  double t_lu = now();
+  for (int ps = 0; ps < ng; ps++)
+    if (LAPACKE_zgesv(LAPACK_ROW_MAJOR, nu, nc, M + nn * ps, nu, piv, rhs + (size_t)ps * nu * nc,
+                      nc) != 0) {
+      rc = fail(err, errlen, HD_ENUMERIC, "the BEM system is singular at omega %g rad/s", omega);
+      goto done;
+    }
+  t_lu = now() - t_lu;
+  /* Whole-body potentials from the parity parts: phi(r P) = sum_s chi(s, r) phi_s(P). */
+  for (int j = 0; j < nrw; j++)
+    for (int r = 0; r < ng; r++) {
+      double complex *dst = sol + (size_t)nc * s->img[j * ng + r];
+      for (int k = 0; k < nc; k++) {
+        double complex a = 0;
+        for (int ps = 0; ps < ng; ps++)
+          a += bem_chi(s->elem[ps], s->elem[r]) * rhs[((size_t)ps * nu + j) * nc + k];
+        dst[k] = a;
+      }
+    }
+  /* F_ij = int phi_j n_i dS, phi constant on each panel. */
+  double complex F[36] = {0};
+  for (int p = 0; p < nw; p++)
+    for (int a = 0; a < 6; a++)
+      for (int b = 0; b < 6; b++)
+        F[6 * a + b] += sol[(size_t)nc * p + b] * nrm[6 * p + a] * s->P[p].area;
+  if (phi) {
+    for (size_t k = 0; k < (size_t)s->npanel_mesh * 6; k++) phi[k] = 0;
+    for (int p = 0; p < nw; p++)
+      for (int k = 0; k < 6; k++) phi[6 * (size_t)s->P[p].mesh_index + k] = sol[(size_t)nc * p + k];
+  }
+  /* Excitation X_i = -i w rho int (phi_I + phi_D) n_i dS directly, and by
+   * Haskind's relation -i w rho int (phi_I n_i - phi_i dphi_I/dn) dS from the
+   * radiation potentials alone; conjugated to the database's e^{i w t}. */
+  for (int h = 0; h < nh; h++) {
+    double complex xd[6] = {0}, xf[6] = {0}, xh[6] = {0};
+    for (int p = 0; p < nw; p++) {
+      double complex pI = phiI[(size_t)nh * p + h], pD = sol[(size_t)nc * p + 6 + h];
+      double complex dnI = -q[(size_t)nc * p + 6 + h];
+      for (int k = 0; k < 6; k++) {
+        double nk = nrm[6 * p + k] * s->P[p].area;
+        xf[k] += pI * nk;
+        xd[k] += (pI + pD) * nk;
+        xh[k] += pI * nk - sol[(size_t)nc * p + k] * dnI * s->P[p].area;
+      }
+    }
+    double complex c = -I * omega * def->rho;
+    for (int k = 0; k < 6; k++) {
+      if (X) X[6 * h + k] = conj(c * xd[k]);
+      if (X_fk) X_fk[6 * h + k] = conj(c * xf[k]);
+      if (X_haskind) X_haskind[6 * h + k] = conj(c * xh[k]);
+    }
+  }
+  for (int k = 0; k < 36; k++) {
+    if (A) A[k] = -def->rho * creal(F[k]);
+    if (B) B[k] = (K > 0) ? -def->rho * omega * cimag(F[k]) : 0.0;
+  }
+  if (tm) {
+    tm->wave = t_wave;
+    tm->rankine = t_rank;
+    tm->lu = t_lu;
+  }
+done:
+  free(M);
+  free(rhs);
+  free(qs);
+  free(q);
+  free(sol);
+  free(phiI);
+  free(nrm);
+  free(piv);
+  if (tm) tm->total = now() - t_start;
+  return rc;
+}
+
+int hd_bem_solver_solve(const hd_bem_solver *s, double omega, int nhead, const double *heading,
+                        double A[36], double B[36], double complex *X, double complex *X_fk,
+                        double complex *X_haskind, double complex *phi, char *err,
+                        size_t errlen) {
+  return bem_solve_timed(s, omega, nhead, heading, A, B, X, X_fk, X_haskind, phi, NULL, err,
+                         errlen);
+}
