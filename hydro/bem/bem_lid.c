@@ -11,14 +11,21 @@
  * d_k the distance from p to edge k's line (positive when p is inside),
  * and along an edge at distance d, with t the coordinate from the foot of
  * the perpendicular, int ln sqrt(d^2 + t^2) dt = t ln sqrt(d^2 + t^2) - t + d atan(t/d).
- * The result does not depend on the panel's orientation. */
+ * The next term, -2K^2 R (from the Struve function H0), has a kink at R = 0
+ * and is treated alike: div_q (u R / 3) = R, and
+ * int sqrt(d^2 + t^2) dt = (t sqrt(d^2 + t^2) + d^2 asinh(t/|d|)) / 2.
+ * The results do not depend on the panel's orientation. */
 #include "hydro/bem/bem_solver.h"
 
 #include <math.h>
 
 static double prim(double d, double t) { return 0.5 * t * log(d * d + t * t) - t + d * atan(t / d); }
 
-double hd_bem_log_panel(const double *v, int nv, const double p[3]) {
+static double prim_r(double d, double t) {
+  return 0.5 * (t * sqrt(d * d + t * t) + d * d * asinh(t / d));
+}
+
+void hd_bem_lid_panel(const double *v, int nv, const double p[3], double *ilog, double *ir) {
   double e1[3], e2[3], n[3]; /* the normal from the diagonals (a triangle: two edges) */
   for (int k = 0; k < 3; k++) {
     e1[k] = nv == 4 ? v[6 + k] - v[k] : v[3 + k] - v[k];
@@ -29,7 +36,7 @@ double hd_bem_log_panel(const double *v, int nv, const double p[3]) {
   n[2] = e1[0] * e2[1] - e1[1] * e2[0];
   double ln = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   for (int k = 0; k < 3; k++) n[k] /= ln;
-  double sum = 0;
+  double sum = 0, sr = 0;
   for (int k = 0; k < nv; k++) {
     const double *q0 = v + 3 * k, *q1 = v + 3 * ((k + 1) % nv);
     double t[3], r0[3];
@@ -46,6 +53,8 @@ double hd_bem_log_panel(const double *v, int nv, const double p[3]) {
     double ta = r0[0] * t[0] + r0[1] * t[1] + r0[2] * t[2];
     double ad = fabs(d);
     sum += d * (0.5 * (prim(ad, ta + s) - prim(ad, ta)) - 0.25 * s);
+    sr += d * (prim_r(ad, ta + s) - prim_r(ad, ta)) / 3.0;
   }
-  return sum;
+  *ilog = sum;
+  *ir = sr;
 }

@@ -272,10 +272,11 @@ int hd_bem_solver_info(const hd_bem_solver *s, int nhead, hd_bem_info *out) {
 
 /* The wave part integrated over panel p seen from x: its value int Gw dS
  * (sw) and, when dw is given, the dipole term -int grad_xi Gw . n dS. With x
- * and p both on the lid (z = 0, Y = 0) the wave part has the singularity
- * -2K ln R (from Y0(KR)): on near panels it is subtracted at the Gauss
- * points and integrated exactly (hd_bem_log_panel). */
-static void wave_panel(const hd_bem_solver *s, double K, const double x[3], int xlid,
+ * and p both on the lid (z = 0, Y = 0) the wave part is
+ * -2K (ln R + K R) + smooth (from Y0 and H0 at small KR): on near panels that
+ * part is subtracted at the Gauss points and integrated exactly
+ * (hd_bem_lid_panel). */
+void bem_wave_panel(const hd_bem_solver *s, double K, const double x[3], int xlid,
                        const bem_panel *p, double complex *sw, double complex *dw) {
   double d2 = 0;
   for (int c = 0; c < 3; c++) d2 += (x[c] - p->c[c]) * (x[c] - p->c[c]);
@@ -287,11 +288,18 @@ static void wave_panel(const hd_bem_solver *s, double K, const double x[3], int 
     double wq = nq == 1 ? p->area : p->qw[q];
     double complex gw, gg[3];
     s->green(K, x, xq, &gw, dw ? gg : NULL);
-    if (logsub) gw += 2.0 * K * log(hypot(x[0] - xq[0], x[1] - xq[1]));
+    if (logsub) {
+      double R = hypot(x[0] - xq[0], x[1] - xq[1]);
+      gw += 2.0 * K * (log(R) + K * R);
+    }
     a += wq * gw;
     if (dw) b += wq * (gg[0] * p->n[0] + gg[1] * p->n[1] - gg[2] * p->n[2]);
   }
-  if (logsub) a -= 2.0 * K * hd_bem_log_panel(p->v, p->nv, x);
+  if (logsub) {
+    double il, ir;
+    hd_bem_lid_panel(p->v, p->nv, x, &il, &ir);
+    a -= 2.0 * K * (il + K * ir);
+  }
   *sw = a;
   if (dw) *dw = b;
 }
@@ -377,7 +385,7 @@ int bem_solve_timed(const hd_bem_solver *s, double omega, int nhead, const doubl
         double t0 = tm ? now() : 0;
         for (int r = 0; r < ng; r++) {
           double complex sw, dw = 0;
-          wave_panel(s, K, x, xlid, &s->P[s->img[j * ng + r]], &sw, wet ? &dw : NULL);
+          bem_wave_panel(s, K, x, xlid, &s->P[s->img[j * ng + r]], &sw, wet ? &dw : NULL);
           for (int ps = 0; ps < ng; ps++) {
             int chi = bem_chi(s->elem[ps], s->elem[r]);
             ws[ps] += chi * sw;
@@ -406,8 +414,8 @@ int bem_solve_timed(const hd_bem_solver *s, double omega, int nhead, const doubl
         double complex *Mij = &M[nn * ps + (size_t)i * nu + j];
         ws[ps] *= inv;
         wd[ps] *= inv;
-        if (!wet) {
-          *Mij = s->S[ck] + ws[ps];
+        if (!wet) { /* lid dipole mu: the source K mu plus the free term 2 pi mu */
+          *Mij = K * (s->S[ck] + ws[ps]) + (i == j ? 2.0 * M_PI : 0.0);
           continue;
         }
         *Mij = s->D[ck] + wd[ps] + (i == j ? 2.0 * M_PI : 0.0);

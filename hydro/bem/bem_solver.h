@@ -62,9 +62,18 @@ static inline int bem_alive(const hd_bem_solver *s, int ps, int k) {
  * itself. Returns 0 or HD_ENOMEM. */
 int bem_symmetry_setup(hd_bem_solver *s, int allow);
 
-/* int ln |p - q| dS_q (m^2 ln m) over the flat polygon v (nv vertices) for p
- * in its plane: exact (Gauss's theorem in the plane, edge antiderivatives). */
-double hd_bem_log_panel(const double *v, int nv, const double p[3]);
+/* int ln |p - q| dS_q (m^2 ln m) and int |p - q| dS_q (m^3) over the flat
+ * polygon v (nv vertices) for p in its plane: exact (Gauss's theorem in the
+ * plane, edge antiderivatives). */
+void hd_bem_lid_panel(const double *v, int nv, const double p[3], double *ilog, double *ir);
+
+/* The wave part of G integrated over panel p seen from x (xlid: x is a lid
+ * centroid): int Gw dS into sw and, when dw is given, the dipole term
+ * -int grad_xi Gw . n dS (Gauss points within def.near diameters, else the
+ * centroid; lid on lid: the log singularity subtracted and integrated
+ * exactly). */
+void bem_wave_panel(const hd_bem_solver *s, double K, const double x[3], int xlid,
+                    const bem_panel *p, double complex *sw, double complex *dw);
 
 /* Per-solve time split (s), for bench/: the wave-term assembly, the Rankine
  * part done per solve (only the odd image at omega = INFINITY), the LU
