@@ -67,6 +67,7 @@ set(HD_SOURCES
   hydro/bem/bem_lid.c
   hydro/bem/bem_wamit.c
   hydro/bem/bem_db.c
+  hydro/bem/bem_estimate.c
   mooring/catenary.c
   mooring/lumped.c
   mooring/quasi_static.c

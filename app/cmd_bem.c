@@ -1,17 +1,22 @@
-/* `hydrode bem MESH --periods LIST [--headings LIST] -o ROOT`: the panel BEM
- * solver over a list of wave periods, written as WAMIT ROOT.1 / ROOT.3
- * (docs/cli.md, docs/theory/bem.md). */
-#define _POSIX_C_SOURCE 200809L
+/* `hydrode bem MESH-or-SCENE --periods LIST [--headings LIST] -o ROOT`: the
+ * panel BEM solver over a list of wave periods, frequencies spread over
+ * threads, written as WAMIT ROOT.1 / ROOT.3 / ROOT.hst (and ROOT.h5 with
+ * --h5) (docs/cli.md, docs/theory/bem.md). */
+#define _GNU_SOURCE
 
 #include <hydrode/hd_bem.h>
 #include <hydrode/hd_error.h>
 #include <hydrode/hd_mesh.h>
+#include <hydrode/hd_model.h>
 #include <complex.h>
+#include <dlfcn.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "app/cli.h"
 
@@ -21,17 +26,30 @@
 
 static void usage(FILE *f) {
   fprintf(f,
-          "usage: hydrode bem MESH --periods LIST -o ROOT [--headings LIST] [--rho RHO] [--g G]\n"
-          "                   [--ref X,Y,Z] [--panel-size H]\n"
+          "usage: hydrode bem MESH-or-SCENE (--periods LIST | --frequencies LIST) -o ROOT\n"
+          "                   [--headings LIST]\n"
+          "                   [--rho RHO] [--g G] [--ref X,Y,Z] [--panel-size H] [--body NAME]\n"
+          "                   [--threads N] [--no-lid] [--no-symmetry] [--digits N] [--h5] [-q]\n"
           "\n"
-          "Radiation (A, B, A(0), A(inf)) and, with --headings, excitation of the hull in\n"
-          "MESH (.gdf, .stl or barge:PRESET) in deep water; writes ROOT.1 and ROOT.3 (WAMIT\n"
-          "format, ULEN 1) that hydro-info and scenes read.\n"
-          "  --periods   wave periods in s: START:STEP:END or a comma list\n"
-          "  --headings  wave headings in degrees (direction travelled to), same forms\n"
-          "  --rho, --g  water density (1025 kg/m^3) and gravity (9.81 m/s^2)\n"
-          "  --ref       point the moments are about (m, default 0,0,0)\n"
-          "  --panel-size  panel size of a barge:PRESET mesh (m, default 1)\n");
+          "Radiation (A, B, A(0), A(inf)), hydrostatics and, with --headings, excitation of\n"
+          "the hull in MESH (.gdf, .stl or barge:PRESET with PRESET box, owc4 or iti) or in\n"
+          "a SCENE's hydro.mesh block, in deep water; writes ROOT.1, ROOT.3 and ROOT.hst\n"
+          "(WAMIT format, ULEN 1) that hydro-info and scenes read, and ROOT.h5 (BEMIO).\n"
+          "  --periods    wave periods in s: START:STEP:END or a comma list\n"
+          "  --frequencies  or radian frequencies in rad/s, same forms\n"
+          "  --headings   wave headings in degrees (direction travelled to), same forms\n"
+          "  --rho, --g   water density and gravity (a scene's own, else 1025 and 9.81)\n"
+          "  --ref        point the moments are about (m; a scene's hydro reference_point,\n"
+          "               else 0,0,0)\n"
+          "  --panel-size panel size of a barge:PRESET mesh (m, default 1)\n"
+          "  --body       the scene body whose mesh is solved (default: the first with one)\n"
+          "  --threads    frequencies solved at once (default: the processors online)\n"
+          "  --no-lid     no interior lid against irregular frequencies (default: the\n"
+          "               barge generator's lid, or the lid panels at z = 0 of a mesh file)\n"
+          "  --no-symmetry  solve the full system even when the hull is symmetric\n"
+          "  --digits     significant digits written (default 7, as WAMIT's own files)\n"
+          "  --h5         also write ROOT.h5 (WEC-Sim BEMIO)\n"
+          "  -q           no progress bar\n");
 }
 
 /* START:STEP:END (END included to within STEP/1000) or a,b,c; -1 on bad text. */
@@ -69,25 +87,160 @@ static int parse_list(const char *s, double **out) {
   return n;
 }
 
+static int cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
 static double now(void) {
   struct timespec t;
   clock_gettime(CLOCK_MONOTONIC, &t);
   return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
+/* ---- the frequencies, spread over threads ---------------------------------- */
+
+/* Job k: 0 is w = 0, 1 is w = infinity, 2 + j the finite w[j]. Every job
+ * writes only its own slots, so the results do not depend on the thread
+ * count or the order the jobs finish in. */
+typedef struct pool {
+  const hd_bem_solver *s;
+  int nw, nh;
+  const double *w, *head;
+  double *A, *B, *A0, *Ainf;
+  double complex *X;
+  pthread_mutex_t lock;
+  int next, done, failed;
+  int err_rc;
+  char err[1024];
+} pool;
+
+static void *worker(void *arg) {
+  pool *p = arg;
+  for (;;) {
+    pthread_mutex_lock(&p->lock);
+    int k = p->failed ? p->nw + 2 : p->next++;
+    pthread_mutex_unlock(&p->lock);
+    if (k >= p->nw + 2) return NULL;
+    char err[1024] = "";
+    double Bx[36];
+    int rc;
+    if (k == 0) rc = hd_bem_solver_solve(p->s, 0.0, 0, NULL, p->A0, Bx, NULL, NULL, NULL, NULL, err, sizeof err);
+    else if (k == 1)
+      rc = hd_bem_solver_solve(p->s, INFINITY, 0, NULL, p->Ainf, Bx, NULL, NULL, NULL, NULL, err, sizeof err);
+    else {
+      int j = k - 2;
+      rc = hd_bem_solver_solve(p->s, p->w[j], p->nh, p->head, p->A + 36 * j, p->B + 36 * j,
+                        p->nh ? p->X + 6 * (size_t)p->nh * j : NULL, NULL, NULL, NULL, err, sizeof err);
+    }
+    pthread_mutex_lock(&p->lock);
+    p->done++;
+    if (rc && !p->failed) {
+      p->failed = 1;
+      p->err_rc = rc;
+      snprintf(p->err, sizeof p->err, "%s", err);
+    }
+    pthread_mutex_unlock(&p->lock);
+  }
+}
+
+static void bar(int done, int total, double t0, double est) {
+  char b[31];
+  int n = total > 0 ? 30 * done / total : 30;
+  for (int i = 0; i < 30; i++) b[i] = i < n ? '#' : ' ';
+  b[30] = '\0';
+  double el = now() - t0;
+  double left = done > 2 ? el * (total - done) / done : est - el;
+  fprintf(stderr, "\r[%s] %d/%d frequencies, %.0f s elapsed, ~%.0f s left\033[K", b, done, total, el,
+          left > 0 ? left : 0);
+}
+
+/* BLAS threads inside our own frequency threads would oversubscribe the
+ * cores and could make the sums' order depend on the thread count: ask
+ * OpenBLAS (when it is the BLAS) for one thread per call. */
+static void single_threaded_blas(void) {
+  void (*set)(int) = (void (*)(int))dlsym(RTLD_DEFAULT, "openblas_set_num_threads");
+  if (set) set(1);
+}
+
+/* ---- the mesh -------------------------------------------------------------- */
+
+static int ends_with(const char *s, const char *suf) {
+  size_t n = strlen(s), k = strlen(suf);
+  return n >= k && strcasecmp(s + n - k, suf) == 0;
+}
+
+static hd_mesh *copy_mesh(const hd_mesh *m) {
+  hd_mesh *empty = hd_mesh_alloc(0, 0);
+  hd_mesh *c = empty ? hd_mesh_merge(m, empty) : NULL;
+  hd_mesh_free(empty);
+  return c;
+}
+
+/* The hull and, when there is one, its lid; rho, g, ref from a scene. */
+static int load_mesh(const char *path, double h, const char *body, hd_mesh **hull, hd_mesh **lid,
+                     double *rho, double *g, double ref[3], int *scene, char *err, size_t errlen) {
+  *hull = *lid = NULL;
+  *scene = 0;
+  if (!strncmp(path, "barge:", 6)) {
+    hd_barge_def d;
+    if (hd_barge_preset(path + 6, &d)) {
+      snprintf(err, errlen, "unknown barge preset '%s' (box, owc4 or iti)", path + 6);
+      return -1;
+    }
+    d.panel_size = h;
+    if (!(*hull = hd_barge_mesh(&d, err, errlen))) return -1;
+    if (!(*lid = hd_barge_lid(&d, err, errlen))) return -1;
+    return 0;
+  }
+  if (!ends_with(path, ".yaml") && !ends_with(path, ".yml")) {
+    *hull = hd_mesh_read(path, err, errlen);
+    return *hull ? 0 : -1;
+  }
+  *scene = 1;
+  hd_model *md = hd_model_load(path, NULL, 0, err, errlen);
+  if (!md) return -1;
+  int rc = -1;
+  const hd_mesh_body *mb = NULL;
+  for (int i = 0; md->meshes && i < md->meshes->n && !mb; i++)
+    if (!body || !strcmp(md->body[md->meshes->item[i].body].name, body)) mb = &md->meshes->item[i];
+  if (!mb) {
+    if (body) snprintf(err, errlen, "no body '%s' with a hydro.mesh block", body);
+    else snprintf(err, errlen, "no body has a hydro.mesh block");
+  } else {
+    *hull = copy_mesh(mb->mesh);
+    if (mb->lid) *lid = copy_mesh(mb->lid);
+    *rho = md->rho;
+    *g = md->g;
+    for (int c = 0; c < 3; c++) ref[c] = md->hydro[mb->hydro].ref[c];
+    rc = (*hull && (!mb->lid || *lid)) ? 0 : -1;
+    if (rc) snprintf(err, errlen, "out of memory");
+  }
+  hd_model_free(md);
+  return rc;
+}
+
 int app_cmd_bem(int argc, char **argv) {
-  const char *path = NULL, *root = NULL, *plist = NULL, *hlist = NULL;
+  const char *path = NULL, *root = NULL, *plist = NULL, *flist = NULL, *hlist = NULL, *body = NULL;
   hd_bem_def def = hd_bem_default();
-  double h = 1.0;
+  double h = 1.0, rho = NAN, g = NAN, ref[3] = {NAN, NAN, NAN};
+  int threads = (int)sysconf(_SC_NPROCESSORS_ONLN), digits = 7, h5 = 0, quiet = 0;
+  if (threads < 1) threads = 1;
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
     if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
       usage(stdout);
       return APP_EXIT_OK;
     }
-    int takes = !strcmp(a, "-o") || !strcmp(a, "--periods") || !strcmp(a, "--headings") ||
+    if (!strcmp(a, "--no-lid")) { def.lid = 0; continue; }
+    if (!strcmp(a, "--no-symmetry")) { def.symmetry = 0; continue; }
+    if (!strcmp(a, "--h5")) { h5 = 1; continue; }
+    if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) { quiet = 1; continue; }
+    int takes = !strcmp(a, "-o") || !strcmp(a, "--periods") || !strcmp(a, "--frequencies") ||
+                !strcmp(a, "--headings") ||
                 !strcmp(a, "--rho") || !strcmp(a, "--g") || !strcmp(a, "--ref") ||
-                !strcmp(a, "--panel-size");
+                !strcmp(a, "--panel-size") || !strcmp(a, "--threads") || !strcmp(a, "--digits") ||
+                !strcmp(a, "--body");
     if (takes && !v) {
       fprintf(stderr, "hydrode: bem: %s needs a value\n", a);
       return APP_EXIT_INPUT;
@@ -95,12 +248,23 @@ int app_cmd_bem(int argc, char **argv) {
     char *e = NULL;
     if (!strcmp(a, "-o")) root = v;
     else if (!strcmp(a, "--periods")) plist = v;
+    else if (!strcmp(a, "--frequencies")) flist = v;
     else if (!strcmp(a, "--headings")) hlist = v;
-    else if (!strcmp(a, "--rho")) def.rho = strtod(v, &e);
-    else if (!strcmp(a, "--g")) def.g = strtod(v, &e);
+    else if (!strcmp(a, "--body")) body = v;
+    else if (!strcmp(a, "--rho")) rho = strtod(v, &e);
+    else if (!strcmp(a, "--g")) g = strtod(v, &e);
     else if (!strcmp(a, "--panel-size")) h = strtod(v, &e);
-    else if (!strcmp(a, "--ref")) {
-      if (sscanf(v, "%lf,%lf,%lf", &def.ref[0], &def.ref[1], &def.ref[2]) != 3) {
+    else if (!strcmp(a, "--threads") || !strcmp(a, "--digits")) {
+      long n = strtol(v, &e, 10);
+      if (!*e && (n < 1 || n > (a[2] == 't' ? 256 : 17))) {
+        fprintf(stderr, "hydrode: bem: %s: %s is out of range (%s)\n", a, v,
+                a[2] == 't' ? "1 to 256" : "1 to 17");
+        return APP_EXIT_INPUT;
+      }
+      if (a[2] == 't') threads = (int)n;
+      else digits = (int)n;
+    } else if (!strcmp(a, "--ref")) {
+      if (sscanf(v, "%lf,%lf,%lf", &ref[0], &ref[1], &ref[2]) != 3) {
         fprintf(stderr, "hydrode: bem: --ref: '%s' is not X,Y,Z\n", v);
         return APP_EXIT_INPUT;
       }
@@ -121,20 +285,33 @@ int app_cmd_bem(int argc, char **argv) {
     }
     i++;
   }
-  if (!path || !root || !plist) {
-    fprintf(stderr, "hydrode: bem: MESH, --periods and -o are required\n");
+  if (!path || !root || !plist == !flist) {
+    fprintf(stderr, "hydrode: bem: MESH, -o and one of --periods and --frequencies are required\n");
     usage(stderr);
     return APP_EXIT_INPUT;
   }
+  const char *lname = plist ? "--periods" : "--frequencies";
   double *per = NULL, *head = NULL;
-  int nw = parse_list(plist, &per), nh = 0;
+  int nw = parse_list(plist ? plist : flist, &per), nh = 0;
   if (nw < 1) {
-    fprintf(stderr, "hydrode: bem: --periods: '%s' is not START:STEP:END or a comma list\n", plist);
+    fprintf(stderr, "hydrode: bem: %s: '%s' is not START:STEP:END or a comma list\n", lname,
+            plist ? plist : flist);
     return APP_EXIT_INPUT;
   }
-  for (int k = 0; k < nw; k++)
+  /* per[] becomes the frequencies, ascending and distinct. */
+  for (int k = 0; k < nw; k++) {
     if (!(per[k] > 0) || !isfinite(per[k])) {
-      fprintf(stderr, "hydrode: bem: --periods: period %g s is not positive\n", per[k]);
+      fprintf(stderr, "hydrode: bem: %s: %g is not positive\n", lname, per[k]);
+      free(per);
+      return APP_EXIT_INPUT;
+    }
+    if (plist) per[k] = 2 * M_PI / per[k];
+  }
+  qsort(per, (size_t)nw, sizeof *per, cmp_double);
+  for (int k = 1; k < nw; k++)
+    if (per[k] <= per[k - 1] * (1 + 1e-12)) {
+      fprintf(stderr, "hydrode: bem: %s: %g is listed twice\n", lname,
+              plist ? 2 * M_PI / per[k] : per[k]);
       free(per);
       return APP_EXIT_INPUT;
     }
@@ -144,64 +321,116 @@ int app_cmd_bem(int argc, char **argv) {
     return APP_EXIT_INPUT;
   }
   char err[1024] = "";
-  hd_mesh *m = NULL;
-  if (!strncmp(path, "barge:", 6)) {
-    hd_barge_def d;
-    if (hd_barge_preset(path + 6, &d)) {
-      fprintf(stderr, "hydrode: bem: unknown barge preset '%s' (box, owc4 or iti)\n", path + 6);
-      free(per);
-      free(head);
-      return APP_EXIT_INPUT;
-    }
-    d.panel_size = h;
-    m = hd_barge_mesh(&d, err, sizeof err);
-  } else {
-    m = hd_mesh_read(path, err, sizeof err);
-  }
-  int rc = APP_EXIT_OK;
-  /* frequencies ascending = periods descending */
-  double *w = malloc(sizeof *w * nw), *A = malloc(sizeof *A * 36 * nw),
-         *B = malloc(sizeof *B * 36 * nw), A0[36], Ainf[36], Bx[36];
-  double complex *X = nh ? malloc(sizeof *X * 6 * (size_t)nh * nw) : NULL;
-  if (!m || !w || !A || !B || (nh && !X)) {
-    app_report(path, m ? "out of memory" : err);
+  hd_mesh *hull = NULL, *lid = NULL, *both = NULL;
+  hd_bem_solver *solver = NULL;
+  double *w = NULL, *A = NULL, *B = NULL;
+  double complex *X = NULL;
+  int rc = APP_EXIT_OK, scene = 0;
+  double srho = 1025, sg = 9.81, sref[3] = {0, 0, 0};
+  if (load_mesh(path, h, body, &hull, &lid, &srho, &sg, sref, &scene, err, sizeof err)) {
+    app_report(path, err);
     rc = APP_EXIT_INPUT;
     goto done;
   }
-  for (int k = 0; k < nh; k++) head[k] *= M_PI / 180;
-  for (int k = 0; k < nw; k++) w[k] = 2 * M_PI / per[nw - 1 - k];
-  printf("hydrode bem: %s, %d panels, %d periods, %d headings\n", path, m->npanel, nw, nh);
-  double t0 = now();
-  int bad = hd_bem_radiation(m, &def, 0.0, A0, Bx, err, sizeof err);
-  if (!bad) bad = hd_bem_radiation(m, &def, INFINITY, Ainf, Bx, err, sizeof err);
-  for (int k = 0; k < nw && !bad; k++) {
-    bad = hd_bem_radiation(m, &def, w[k], A + 36 * k, B + 36 * k, err, sizeof err);
-    if (!bad && nh)
-      bad = hd_bem_excitation(m, &def, w[k], nh, head, X + 6 * (size_t)nh * k, NULL, NULL, err,
-                              sizeof err);
-    fprintf(stderr, "\r  period %d/%d (%.3f s)  %.1f s elapsed", k + 1, nw, 2 * M_PI / w[k],
-            now() - t0);
-  }
-  fprintf(stderr, "\n");
-  if (bad) {
-    app_report(path, err);
-    rc = bad == HD_ENUMERIC ? APP_EXIT_NUMERIC : APP_EXIT_INPUT;
+  def.rho = isnan(rho) ? srho : rho;
+  def.g = isnan(g) ? sg : g;
+  for (int c = 0; c < 3; c++) def.ref[c] = isnan(ref[0]) ? sref[c] : ref[c];
+  /* The lid joins the hull in the solver's copy only; hydrostatics use the hull. */
+  if (lid && def.lid && !(both = hd_mesh_merge(hull, lid))) {
+    app_report(path, "out of memory");
+    rc = APP_EXIT_NUMERIC;
     goto done;
   }
-  hd_bem_table t = {def.rho, def.g, nw, w, A, B, A0, Ainf, nh, head, X, NULL, 0};
+  double t0 = now();
+  if ((rc = hd_bem_solver_create(both ? both : hull, &def, &solver, err, sizeof err))) {
+    app_report(path, err);
+    rc = rc == HD_ENOMEM ? APP_EXIT_NUMERIC : APP_EXIT_INPUT;
+    goto done;
+  }
+  double t_setup = now() - t0;
+  hd_bem_info info;
+  hd_bem_solver_info(solver, nh, &info);
+  if (threads > nw + 2) threads = nw + 2;
+  double est = hd_bem_solver_estimate(solver, nh);
+  double mem = (double)info.bytes_shared + (double)threads * info.bytes_per_solve;
+  printf("hydrode bem: %s: %d wetted panels, %d lid panels%s, symmetry %s%s%s: %d system%s of %d "
+         "unknowns\n",
+         path, info.npanel, info.nlid, lid && !def.lid ? " (lid off)" : "",
+         info.symmetry ? "" : "none", info.symmetry & HD_BEM_SYM_X ? "x = 0 " : "",
+         info.symmetry & HD_BEM_SYM_Y ? "y = 0" : "", info.nsystem, info.nsystem > 1 ? "s" : "",
+         info.nunknown);
+  printf("  %d periods + the zero and infinite frequency, %d heading%s, %d thread%s; estimate "
+         "%.0f s and %.0f MB (set-up took %.1f s)\n",
+         nw, nh, nh == 1 ? "" : "s", threads, threads > 1 ? "s" : "",
+         est * (nw + 2) / threads, mem / 1048576.0, t_setup);
+  fflush(stdout);
+  w = malloc(sizeof *w * nw);
+  A = malloc(sizeof *A * 36 * nw);
+  B = malloc(sizeof *B * 36 * nw);
+  X = nh ? malloc(sizeof *X * 6 * (size_t)nh * nw) : NULL;
+  double A0[36], Ainf[36];
+  if (!w || !A || !B || (nh && !X)) {
+    app_report(path, "out of memory");
+    rc = APP_EXIT_NUMERIC;
+    goto done;
+  }
+  for (int k = 0; k < nh; k++) head[k] *= M_PI / 180;
+  for (int k = 0; k < nw; k++) w[k] = per[k];
+  single_threaded_blas();
+  pool p = {solver, nw, nh, w, head, A, B, A0, Ainf, X, PTHREAD_MUTEX_INITIALIZER, 0, 0, 0, 0, ""};
+  pthread_t *tid = malloc(sizeof *tid * threads);
+  int started = 0;
+  double t1 = now();
+  for (int k = 0; tid && k < threads; k++) started += pthread_create(&tid[started], NULL, worker, &p) == 0;
+  if (started == 0) worker(&p);
+  int tty = isatty(2) && !quiet;
+  for (;;) {
+    pthread_mutex_lock(&p.lock);
+    int d = p.done, f = p.failed;
+    pthread_mutex_unlock(&p.lock);
+    if (tty) bar(d, nw + 2, t1, est * (nw + 2) / threads);
+    if (d >= nw + 2 || (f && started == 0)) break;
+    if (f) break;
+    struct timespec ts = {0, 100000000};
+    nanosleep(&ts, NULL);
+  }
+  for (int k = 0; k < started; k++) pthread_join(tid[k], NULL);
+  free(tid);
+  if (tty) fprintf(stderr, "\n");
+  if (p.failed) {
+    app_report(path, p.err);
+    rc = p.err_rc == HD_ENUMERIC ? APP_EXIT_NUMERIC : APP_EXIT_INPUT;
+    goto done;
+  }
+  hd_mesh_hydrostatics hs;
+  const double zero[3] = {0, 0, 0};
+  hd_mesh_hydrostatics_compute(hull, def.rho, def.g, def.ref, 0.0, zero, &hs);
+  hd_bem_table t = {def.rho, def.g, nw, w, A, B, A0, Ainf, nh, head, X, hs.C, digits};
   if (hd_bem_write_wamit(root, &t, err, sizeof err)) {
     app_report(root, err);
     rc = APP_EXIT_INPUT;
     goto done;
   }
-  printf("wrote %s.1%s in %.2f s\n", root, nh ? " and .3" : "", now() - t0);
+  char h5path[4200];
+  snprintf(h5path, sizeof h5path, "%s.h5", root);
+  if (h5 && hd_bem_write_bemio(h5path, &t, err, sizeof err)) {
+    app_report(h5path, err);
+    rc = APP_EXIT_INPUT;
+    goto done;
+  }
+  printf("wrote %s.1%s, .hst%s in %.1f s (%.2f s per frequency per thread)\n", root,
+         nh ? ", .3" : "", h5 ? ", .h5" : "", now() - t0, (now() - t1) * threads / (nw + 2));
 done:
-  hd_mesh_free(m);
+  hd_bem_solver_free(solver);
+  hd_mesh_free(hull);
+  hd_mesh_free(lid);
+  hd_mesh_free(both);
   free(per);
   free(head);
   free(w);
   free(A);
   free(B);
   free(X);
+  (void)scene;
   return rc;
 }

@@ -217,7 +217,7 @@ int hd_bem_solver_create(const hd_mesh *m, const hd_bem_def *def, hd_bem_solver 
   s->npanel_mesh = m->npanel;
   /* The tabulated wave term (hd_bem_green_wave_fast, hydro/bem/green_table.c)
    * has the same signature: this is the one place to switch. */
-  s->green = hd_bem_green_wave;
+  s->green = hd_bem_green_wave_fast;
   int rc = collect_panels(s, m, err, errlen);
   if (!rc) rc = bem_symmetry_setup(s, def->symmetry);
   if (!rc) {

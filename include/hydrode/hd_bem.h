@@ -75,6 +75,12 @@ typedef struct hd_bem_info {
  * estimate. Returns 0 or HD_EINVAL (NULL argument, nhead < 0). */
 int hd_bem_solver_info(const hd_bem_solver *s, int nhead, hd_bem_info *out);
 
+/* Seconds one finite frequency with nhead headings will take on this
+ * machine and thread (measured: a sample of the assembly's wave-term
+ * integrals and one LU of up to 400 unknowns, scaled to the solver's sizes;
+ * about 0.1 s). NAN for a NULL solver. */
+double hd_bem_solver_estimate(const hd_bem_solver *s, int nhead);
+
 /* One frequency omega (rad/s): added mass A and damping B (6x6 row-major,
  * as hd_bem_radiation), excitation X, its Froude-Krylov part X_fk and the
  * Haskind check X_haskind ([nhead][6], as hd_bem_excitation) for nhead
