@@ -10,8 +10,8 @@
  * 0.01 m below the surface), visited as the solver does: every stride-th
  * (default 8) field point against all source points, at 40 wave numbers K
  * log-spaced over 0.004 ... 1.6 1/m (T 50 s ... 1.6 s); the accurate version
- * on every fourth of those field points. Times are the
- * thread's CPU time, best of 5 alternating repeats; the first call's table build is timed
+ * on every fourth of those field points. Times are the thread's CPU time,
+ * best of 5 alternating repeats; the first call's table build is timed
  * separately. Nothing here is asserted (speed is measured, never tested). */
 #ifndef _DEFAULT_SOURCE
 #define _DEFAULT_SOURCE

@@ -87,7 +87,8 @@ static double fd4(const double *f, int stride, int n, int k) {
   if (k >= 2 && k <= n - 2) return (V(k - 2) - 8 * V(k - 1) + 8 * V(k + 1) - V(k + 2)) / 12.0;
   if (k == 0) return (-25 * V(0) + 48 * V(1) - 36 * V(2) + 16 * V(3) - 3 * V(4)) / 12.0;
   if (k == 1) return (-3 * V(0) - 10 * V(1) + 18 * V(2) - 6 * V(3) + V(4)) / 12.0;
-  if (k == n) return -(-25 * V(n) + 48 * V(n - 1) - 36 * V(n - 2) + 16 * V(n - 3) - 3 * V(n - 4)) / 12.0;
+  if (k == n)
+    return -(-25 * V(n) + 48 * V(n - 1) - 36 * V(n - 2) + 16 * V(n - 3) - 3 * V(n - 4)) / 12.0;
   return -(-3 * V(n) - 10 * V(n - 1) + 18 * V(n - 2) - 6 * V(n - 3) + V(n - 4)) / 12.0;
 #undef V
 }
@@ -273,9 +274,9 @@ static inline void ensure_tables(void) {
 }
 
 /* F and dF/dX at X >= 0, Y >= 0, rho = sqrt(X^2 + Y^2); also returns e^-Y,
- * J0(X) and J1(X), which the Green function needs too. Always inlined: through pointers its
- * six results cost a tenth of the call. NaN in gives NaN out (the table
- * indices are clamped). */
+ * J0(X) and J1(X), which the Green function needs too. Always inlined: its
+ * results through pointers cost a tenth of the call. NaN in gives NaN out
+ * (the table indices are clamped). */
 static inline __attribute__((always_inline)) void
 wave_integral_fast(double X, double Y, double rho, double *F, double *FX, double *eYo,
                    double *J0o, double *J1o) {
