@@ -35,8 +35,8 @@
  *
  * The 2-D tables are bicubic Hermite patches on uniform grids, node values
  * from the accurate hd_bem_wave_integral (green_deep.c). They are computed by
- * code at first use under pthread_once (16 000 accurate evaluations, about
- * 20 ms) and read-only afterwards: a cache, not state; any thread may call
+ * code at first use under pthread_once (35 000 accurate evaluations, 15 to
+ * 50 ms) and read-only afterwards: a cache, not state; any thread may call
  * these functions. Measured: error below 1e-7 max(1, |F|) in F and dF/dX,
  * about 12x faster than hd_bem_green_wave (tests/hydro/bem/test_green_table.c,
  * bench/bench_green.c). */
