@@ -3,17 +3,12 @@
 # environment, the camera and the initial operating point is the storm
 # scene's (iti_barge_storm.yaml); see there for where each number comes from.
 #
-# Platform: the ITI barge's published mass properties (FACTS.md A1; mass
-# 5,452,000 kg, CM 0.281768 m below still water, inertias 7.269e8, 7.269e8,
-# 1.4539e9 kg m^2) and hull (40 x 40 x 10 m, 4 m draft, 10 x 10 m moonpool):
-# the hull is hydrode's own panel mesh (barge generator, open moonpool, so
-# 6000 m^3 at the 4 m draft as FACTS.md's displaced volume) and the
-# hydrostatics and Froude-Krylov wave loads are integrated over its
-# instantaneous wetted surface (nonlinear; docs/theory/hydro.md). The project
-# ships no BEM database yet, so radiation damping and diffraction are absent
-# (added mass from the pitch-decay scene's analytic estimates, see
-# iti_barge_pitch_decay.yaml); the viscous drag member of OpenFAST's ITI
-# model (D = 45.1352 m, Cd = 1) damps surge.
+# Platform: the ITI barge's published mass properties (FACTS.md A1) and hull;
+# added mass, radiation damping and diffraction from the database hydrode
+# computed itself for the closed barge (data/iti_barge, data/regenerate.sh),
+# hydrostatics and Froude-Krylov loads over the instantaneous wetted surface
+# of hydrode's own hull mesh (open moonpool, 6000 m^3), the viscous drag
+# member of OpenFAST's ITI model (D = 45.1352 m, Cd = 1).
 #
 # Turbine: tower, nacelle and rotor as tests/scenes/nrel5mw_fixed.yaml and
 # iti_barge_pitch_decay.yaml (FACTS.md A2): the rotor (hub and blades,
@@ -65,12 +60,8 @@ bodies:
     inertia: [7.269e8, 7.269e8, 1.4539e9]
     hydro:
       reference_point: [0, 0, 0]
-      added_mass: [1.0304e6, 1.0304e6, 1.5715e7, 1.0678e9, 1.0678e9, 0]
-      # Radiation damping stand-in until hydrode ships its own BEM database:
-      # heave 20 %, roll and pitch 10 % of critical (assumed ratios; B = 2 zeta
-      # sqrt(C (M + A)) with C33 = rho g A_wp = 1.508e7 N/m, M + A33 = 2.19e7 kg;
-      # C44 = C55 ~ 2.0e9 N m/rad, I + A ~ 5.1e9 kg m^2 about the CM).
-      linear_damping: [0, 0, 7.27e6, 6.4e8, 6.4e8, 0]
+      database: data/iti_barge
+      radiation: state-space
       mesh:
         barge: {preset: box, panel_size: 4, moonpool: {size: [10, 10], center: [0, 0]}}
         hydrostatics: nonlinear

@@ -10,13 +10,14 @@
 #   mass: the displacement, rho V = 1025 x 6000 = 6.15e6 kg (seed eq. 28), CM
 #     0.281768 m below SWL, roll/pitch inertia 726,900,000 and yaw
 #     1,453,900,000 kg m^2 (the ITI-barge table of NREL's ElastoDyn model).
-#   added mass: the analytic estimates of scenes/iti_barge_pitch_decay.yaml
-#     (thin square body at the free surface); no radiation damping, no
-#     database: this scene shows the restoring alone. Pitch 8 deg lifts the
+#   added mass and radiation damping: the database hydrode computed itself
+#     for this hull (data/owc4_barge, made by data/regenerate.sh with its
+#     panel BEM solver: the chambers' water surfaces are free surfaces, no
+#     panels), radiation as a fitted state space. Pitch 8 deg lifts the
 #     keel corner 20 sin 8 = 2.8 m, still under water; past 11.3 deg the keel
 #     edge emerges and the restoring is no longer linear.
 name: owc4_barge_nonlinear_pitch_decay
-title: "4-chamber OWC barge: pitch decay from 8 deg, nonlinear hydrostatics (generated mesh)"
+title: "4-chamber OWC barge: pitch decay from 8 deg, nonlinear hydrostatics, hydrode BEM radiation"
 
 simulation:
   dt: 0.0125
@@ -36,7 +37,8 @@ bodies:
     initial_displacement: [0, 0, 0, 0, 8, 0]
     hydro:
       reference_point: [0, 0, 0]
-      added_mass: [1.0304e6, 1.0304e6, 1.5715e7, 1.0678e9, 1.0678e9, 0]
+      database: data/owc4_barge
+      radiation: state-space
       mesh:
         barge: {preset: owc4, panel_size: 2}
         hydrostatics: nonlinear

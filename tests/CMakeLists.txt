@@ -115,3 +115,11 @@ hd_add_test(test_mesh_info app/test_mesh_info.c unit)
 add_dependencies(test_mesh_info hydrode_cli)
 hd_add_test(test_bem_cli app/test_bem_cli.c unit)
 add_dependencies(test_bem_cli hydrode_cli)
+# The shipped hydro databases: against WAMIT (issue 7 DW2), scenes that run
+# from a copy with no ../shared (DW5), and the documented regeneration
+# reproducing them byte for byte (DW4; about 2 min on 2 cores).
+hd_add_test(test_bem_iti_wamit hydro/bem/test_bem_iti_wamit.c verify)
+hd_add_test(test_shipped_data app/test_shipped_data.c verify)
+add_dependencies(test_shipped_data hydrode_cli)
+add_test(NAME test_shipped_data_regenerate COMMAND test_shipped_data regenerate)
+set_tests_properties(test_shipped_data_regenerate PROPERTIES LABELS verify TIMEOUT 1800)

@@ -19,22 +19,30 @@
 
 static char dir[600];
 
+/* The file at path as a string (caller frees). */
+static char *text(const char *path) { return slurp(path); }
+
 static void test_box(void **st) {
   (void)st;
   char args[1400], root[800], err[512] = "";
   snprintf(root, sizeof root, "%s/box", dir);
-  snprintf(args, sizeof args, "bem barge:box --panel-size 10 --periods 8:4:16 --headings 0,45 -o '%s'",
+  snprintf(args, sizeof args,
+           "bem barge:box --panel-size 10 --periods 8:4:16 --headings 0,45 --digits 13 --no-lid "
+           "--threads 2 -o '%s'",
            root);
   cli_result r = run_cli(dir, args);
   printf("%s", r.out);
   assert_int_equal(r.code, 0);
-  assert_non_null(strstr(r.out, "3 periods, 2 headings"));
+  assert_non_null(strstr(r.out, "3 periods + the zero and infinite frequency, 2 headings"));
+  assert_non_null(strstr(r.out, "estimate"));
+  assert_non_null(strstr(r.out, "(lid off)"));
   result_free(&r);
   hd_hydro_db *db = hd_wamit_read(root, 1025, 9.81, 1, err, sizeof err);
   if (!db) printf("  %s\n", err);
   assert_non_null(db);
   assert_int_equal(db->nw, 3);
   assert_int_equal(db->nhead, 2);
+  assert_true(db->has_C && db->has_A0 && db->has_Ainf);
   assert_true(fabs(db->w[0] - 2 * M_PI / 16) < 1e-9 && fabs(db->w[2] - 2 * M_PI / 8) < 1e-9);
   assert_true(fabs(db->head[1] - M_PI / 4) < 1e-9);
   hd_barge_def d;
@@ -52,7 +60,81 @@ static void test_box(void **st) {
   assert_true(fabs(db->A[36 + 14] - A[14]) < 1e-9 * A[14]);
   assert_true(fabs(db->B[36 + 14] - B[14]) < 1e-9 * B[14]);
   assert_true(fabs(db->X_re[(1 * 2 + 1) * 6 + 2] - creal(X[6 + 2])) < 1e-9 * cabs(X[6 + 2]));
+  /* .hst: the hull's buoyancy restoring from the mesh (rho g A_wp in heave). */
+  hd_mesh_hydrostatics hs;
+  const double o[3] = {0, 0, 0};
+  hd_mesh_hydrostatics_compute(m, 1025, 9.81, o, 0.0, o, &hs);
+  assert_true(fabs(db->C[14] - hs.C[14]) < 1e-9 * hs.C[14] && fabs(hs.C[14] / (1025 * 9.81 * 1600) - 1) < 1e-12);
+  hd_hydro_db_free(db);
+  /* Default: the generator's lid (the library on hull + lid agrees), one
+   * thread or two give the same files byte for byte, BEMIO written. */
+  char root1[900], root2[900];
+  snprintf(root1, sizeof root1, "%s/box_t1", dir);
+  snprintf(root2, sizeof root2, "%s/box_t2", dir);
+  snprintf(args, sizeof args, "bem barge:box --panel-size 10 --frequencies 0.4:0.2:0.8 --headings 0 --threads 1 -o '%s'", root1);
+  r = run_cli(dir, args);
+  assert_int_equal(r.code, 0);
+  assert_non_null(strstr(r.out, "lid panels, symmetry x = 0 y = 0"));
+  result_free(&r);
+  snprintf(args, sizeof args, "bem barge:box --panel-size 10 --frequencies 0.4:0.2:0.8 --headings 0 --threads 2 --h5 -o '%s'", root2);
+  r = run_cli(dir, args);
+  assert_int_equal(r.code, 0);
+  result_free(&r);
+  static const char *ext[3] = {".1", ".3", ".hst"};
+  for (int k = 0; k < 3; k++) {
+    char a[1000], b[1000];
+    snprintf(a, sizeof a, "%s%s", root1, ext[k]);
+    snprintf(b, sizeof b, "%s%s", root2, ext[k]);
+    char *x = text(a), *y = text(b);
+    assert_true(strlen(x) > 100);
+    assert_string_equal(x, y);
+    free(x);
+    free(y);
+  }
+  db = hd_wamit_read(root1, 1025, 9.81, 1, err, sizeof err);
+  assert_non_null(db);
+  hd_mesh *lid = hd_barge_lid(&d, NULL, 0), *both = hd_mesh_merge(m, lid);
+  assert_int_equal(hd_bem_radiation(both, &def, 0.6, A, B, NULL, 0), 0);
+  printf("  lid, w 0.6: A33 %.6e (library %.6e)\n", db->A[36 + 14], A[14]);
+  assert_true(fabs(db->A[36 + 14] - A[14]) < 1e-6 * A[14]); /* 7 digits written */
+  assert_true(fabs(db->B[36 + 14] - B[14]) < 1e-6 * B[14]);
+  hd_hydro_db_free(db);
+  char h5[1000];
+  snprintf(h5, sizeof h5, "%s.h5", root2);
+  db = hd_hydro_db_load(h5, 1025, 9.81, 1, err, sizeof err);
+  if (!db) printf("  %s\n", err);
+  assert_non_null(db);
+  assert_true(fabs(db->A[36 + 14] - A[14]) < 1e-9 * A[14]);
+  hd_hydro_db_free(db);
+  hd_mesh_free(both);
+  hd_mesh_free(lid);
   hd_mesh_free(m);
+}
+
+/* A scene's mesh block: its rho, g and reference point are used. */
+static void test_scene(void **st) {
+  (void)st;
+  char scene[900], root[900], args[2000];
+  snprintf(scene, sizeof scene, "%s/owc.yaml", dir);
+  FILE *f = fopen(scene, "w");
+  assert_non_null(f);
+  fprintf(f, "name: owc\nsimulation: {dt: 0.01, duration: 1}\nenvironment: {rho: 1000, g: 9.8}\nbodies:\n  - name: barge\n    mass: 6.0e6\n"
+             "    center_of_mass: [0, 0, -0.5]\n    inertia: [7e8, 7e8, 1.4e9]\n    hydro:\n"
+             "      reference_point: [0, 0, -0.5]\n      mesh:\n        barge: {preset: owc4, panel_size: 8}\n"
+             "        hydrostatics: nonlinear\n");
+  fclose(f);
+  snprintf(root, sizeof root, "%s/owc", dir);
+  snprintf(args, sizeof args, "bem '%s' --periods 10 -o '%s' -q", scene, root);
+  cli_result r = run_cli(dir, args);
+  printf("%s%s", r.out, r.err);
+  assert_int_equal(r.code, 0);
+  result_free(&r);
+  char err[512];
+  hd_hydro_db *db = hd_wamit_read(root, 1000, 9.8, 1, err, sizeof err);
+  assert_non_null(db);
+  /* rho g A_wp with the chambers' 100 m^2 taken out of the 1600 m^2 box */
+  printf("  scene: C33 %.6e N/m (rho g 1500 = %.6e)\n", db->C[14], 1000 * 9.8 * 1500.0);
+  assert_true(fabs(db->C[14] / (1000 * 9.8 * 1500.0) - 1) < 1e-9);
   hd_hydro_db_free(db);
 }
 
@@ -73,6 +155,17 @@ static void test_bad(void **st) {
   assert_int_equal(r.code, 1);
   assert_non_null(strstr(r.err, "required"));
   result_free(&r);
+  r = run_cli(dir, "bem barge:box --periods 8,10,8 -o x");
+  assert_int_equal(r.code, 1);
+  assert_non_null(strstr(r.err, "listed twice"));
+  result_free(&r);
+  r = run_cli(dir, "bem barge:box --periods 8 --frequencies 1 -o x");
+  assert_int_equal(r.code, 1);
+  result_free(&r);
+  r = run_cli(dir, "bem barge:box --periods 8 --threads 0 -o x");
+  assert_int_equal(r.code, 1);
+  assert_non_null(strstr(r.err, "--threads"));
+  result_free(&r);
 }
 
 int main(void) {
@@ -80,6 +173,6 @@ int main(void) {
   char cmd[700];
   snprintf(cmd, sizeof cmd, "mkdir -p '%s'", dir);
   if (system(cmd) != 0) return 1;
-  const struct CMUnitTest tests[] = {cmocka_unit_test(test_box), cmocka_unit_test(test_bad)};
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_box), cmocka_unit_test(test_scene), cmocka_unit_test(test_bad)};
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Regenerates the hydro databases of this folder with hydrode's own panel BEM
+# solver (docs/theory/bem.md): WAMIT-format .1 (added mass, damping, A(0),
+# A(inf)), .3 (excitation) and .hst (buoyancy restoring), ULEN 1.
+#   iti_barge   the closed ITI Energy barge: 40 x 40 x 10 m at 4 m draft, the
+#               moonpool capped 0.01 m below still water as in OpenFAST's
+#               WAMIT model (`barge:iti`)
+#   owc4_barge  the seed paper's barge with four 5 x 5 m OWC chambers open at
+#               the keel, 0.5 m walls (`barge:owc4`)
+# Both: 1 m panels with the interior lid, deep water, rho 1025, g 9.80665,
+# the 40 frequencies 0.05, 0.10 ... 2.00 rad/s (WAMIT's own grid of the ITI
+# model, so the two compare point by point) and headings 0, 15 ... 345 deg.
+#
+# usage: scenes/data/regenerate.sh [HYDRODE [OUTDIR]]
+#   HYDRODE  the hydrode binary (default build/hydrode of this checkout)
+#   OUTDIR   where to write (default: this folder)
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+hydrode=${1:-$here/../../build/hydrode}
+out=${2:-$here}
+common=(--frequencies 0.05:0.05:2.0 --headings 0:15:345 --rho 1025 --g 9.80665 --panel-size 1 -q)
+"$hydrode" bem barge:iti "${common[@]}" -o "$out/iti_barge"
+"$hydrode" bem barge:owc4 "${common[@]}" -o "$out/owc4_barge"
