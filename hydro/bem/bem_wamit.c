@@ -13,6 +13,20 @@ static int open_fail(const char *path, char *err, size_t errlen) {
   return HD_EIO;
 }
 
+/* Couplings that vanish by the hull's symmetry come out of the solver as
+ * round-off (1e-14 of the diagonal), whose digits and phases are noise that
+ * changes with the BLAS kernel; they are written as exact zeros. A value is
+ * round-off when it is below 1e-10 of its scale: sqrt(|M_ii M_jj|) for a
+ * matrix entry; for the real and imaginary parts of an excitation, the
+ * largest |X| at that frequency over the headings and the DOFs of its kind
+ * (forces 1-3, moments 4-6). */
+#define ROUNDOFF 1e-10
+
+static double matrix_entry(const double *M, int i, int j) {
+  double v = M[6 * i + j];
+  return fabs(v) <= ROUNDOFF * sqrt(fabs(M[7 * i] * M[7 * j])) ? 0.0 : v;
+}
+
 int hd_bem_write_wamit(const char *root, const hd_bem_table *t, char *err, size_t errlen) {
   if (!root || !t || !(t->rho > 0) || !(t->g > 0) || t->nw < 0 || t->nhead < 0 ||
       (t->nw > 0 && (!t->w || !t->A || !t->B)) || (t->nhead > 0 && (!t->head || !t->X))) {
@@ -36,14 +50,15 @@ int hd_bem_write_wamit(const char *root, const hd_bem_table *t, char *err, size_
     for (int i = 0; i < 6; i++)
       for (int j = 0; j < 6; j++)
         fprintf(f, "%14.6e %5d %5d %.*e\n", l == 0 ? -1.0 : 0.0, i + 1, j + 1, pr,
-                lim[l][6 * i + j] / t->rho);
+                matrix_entry(lim[l], i, j) / t->rho);
   }
   for (int k = 0; k < t->nw; k++) {
     double per = 2 * M_PI / t->w[k];
     for (int i = 0; i < 6; i++)
       for (int j = 0; j < 6; j++)
         fprintf(f, "%20.12e %5d %5d %.*e %.*e\n", per, i + 1, j + 1, pr,
-                t->A[36 * k + 6 * i + j] / t->rho, pr, t->B[36 * k + 6 * i + j] / (t->rho * t->w[k]));
+                matrix_entry(t->A + 36 * k, i, j) / t->rho, pr,
+                matrix_entry(t->B + 36 * k, i, j) / (t->rho * t->w[k]));
   }
   if (fclose(f) != 0) return open_fail(path, err, errlen);
   if (t->C) {
@@ -52,7 +67,7 @@ int hd_bem_write_wamit(const char *root, const hd_bem_table *t, char *err, size_
     if (!f) return open_fail(path, err, errlen);
     for (int i = 0; i < 6; i++)
       for (int j = 0; j < 6; j++)
-        fprintf(f, "%5d %5d %.*e\n", i + 1, j + 1, pr, t->C[6 * i + j] / (t->rho * t->g));
+        fprintf(f, "%5d %5d %.*e\n", i + 1, j + 1, pr, matrix_entry(t->C, i, j) / (t->rho * t->g));
     if (fclose(f) != 0) return open_fail(path, err, errlen);
   }
   if (t->nhead == 0) return HD_OK;
@@ -60,10 +75,15 @@ int hd_bem_write_wamit(const char *root, const hd_bem_table *t, char *err, size_
   f = fopen(path, "w");
   if (!f) return open_fail(path, err, errlen);
   for (int k = 0; k < t->nw; k++) {
-    double per = 2 * M_PI / t->w[k];
+    double per = 2 * M_PI / t->w[k], big[2] = {0, 0};
+    const double complex *Xk = t->X + (size_t)k * t->nhead * 6;
+    for (int h = 0; h < t->nhead; h++)
+      for (int i = 0; i < 6; i++) big[i / 3] = fmax(big[i / 3], cabs(Xk[6 * h + i]));
     for (int h = 0; h < t->nhead; h++)
       for (int i = 0; i < 6; i++) {
-        double complex x = t->X[((size_t)k * t->nhead + h) * 6 + i] / (t->rho * t->g);
+        double re = creal(Xk[6 * h + i]), im = cimag(Xk[6 * h + i]), tiny = ROUNDOFF * big[i / 3];
+        double complex x = ((fabs(re) <= tiny ? 0.0 : re) + I * (fabs(im) <= tiny ? 0.0 : im)) /
+                           (t->rho * t->g);
         fprintf(f, "%20.12e %20.12e %5d %.*e %.*e %.*e %.*e\n", per, t->head[h] * 180 / M_PI,
                 i + 1, pr, cabs(x), pr, carg(x) * 180 / M_PI, pr, creal(x), pr, cimag(x));
       }

@@ -15,6 +15,12 @@
 #   HYDRODE  the hydrode binary (default build/hydrode of this checkout)
 #   OUTDIR   where to write (default: this folder)
 set -euo pipefail
+# The same BLAS kernels on every x86-64 with AVX2 (OpenBLAS picks them by CPU
+# otherwise, and another kernel may round the last bits differently), so the
+# files come out byte for byte the same on other machines too.
+if [ -z "${OPENBLAS_CORETYPE:-}" ] && grep -qw avx2 /proc/cpuinfo 2>/dev/null; then
+  export OPENBLAS_CORETYPE=Haswell
+fi
 here=$(cd "$(dirname "$0")" && pwd)
 hydrode=${1:-$here/../../build/hydrode}
 out=${2:-$here}
