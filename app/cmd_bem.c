@@ -351,6 +351,7 @@ int app_cmd_bem(int argc, char **argv) {
   hd_bem_info info;
   hd_bem_solver_info(solver, nh, &info);
   if (threads > nw + 2) threads = nw + 2;
+  single_threaded_blas();
   double est = hd_bem_solver_estimate(solver, nh);
   double mem = (double)info.bytes_shared + (double)threads * info.bytes_per_solve;
   printf("hydrode bem: %s: %d wetted panels, %d lid panels%s, symmetry %s%s%s: %d system%s of %d "
@@ -360,7 +361,7 @@ int app_cmd_bem(int argc, char **argv) {
          info.symmetry & HD_BEM_SYM_Y ? "y = 0" : "", info.nsystem, info.nsystem > 1 ? "s" : "",
          info.nunknown);
   printf("  %d periods + the zero and infinite frequency, %d heading%s, %d thread%s; estimate "
-         "%.0f s and %.0f MB (set-up took %.1f s)\n",
+         "%.0f s and %.0f MB of solver arrays (set-up took %.1f s)\n",
          nw, nh, nh == 1 ? "" : "s", threads, threads > 1 ? "s" : "",
          est * (nw + 2) / threads, mem / 1048576.0, t_setup);
   fflush(stdout);
@@ -376,7 +377,6 @@ int app_cmd_bem(int argc, char **argv) {
   }
   for (int k = 0; k < nh; k++) head[k] *= M_PI / 180;
   for (int k = 0; k < nw; k++) w[k] = per[k];
-  single_threaded_blas();
   pool p = {solver, nw, nh, w, head, A, B, A0, Ainf, X, PTHREAD_MUTEX_INITIALIZER, 0, 0, 0, 0, ""};
   pthread_t *tid = malloc(sizeof *tid * threads);
   int started = 0;

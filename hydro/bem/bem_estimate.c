@@ -25,8 +25,14 @@ double hd_bem_solver_estimate(const hd_bem_solver *s, int nhead) {
    * spread of rows (about 32), at the frequency 1 rad/s. */
   double K = 1.0 / s->def.g;
   int stride = nu > 32 ? nu / 32 : 1, rows = 0;
-  double t0 = now();
   volatile double sink = 0;
+  {
+    /* first use builds the Green function's tables: not part of a solve */
+    double complex sw;
+    bem_wave_panel(s, K, s->P[0].c, 0, &s->P[0], &sw, NULL);
+    sink += creal(sw);
+  }
+  double t0 = now();
   for (int i = 0; i < nu; i += stride, rows++) {
     const double *x = s->P[s->img[i * ng]].c;
     int xlid = i >= s->nrw;
@@ -49,10 +55,19 @@ double hd_bem_solver_estimate(const hd_bem_solver *s, int nhead) {
       for (int j = 0; j < m; j++) a[(size_t)i * m + j] = (i == j ? 2 * M_PI : 0) + 1.0 / (1 + abs(i - j)) + I * 0.01;
       for (int k = 0; k < nc; k++) b[(size_t)i * nc + k] = 1;
     }
-    t0 = now();
-    LAPACKE_zgesv(LAPACK_ROW_MAJOR, m, nc, a, m, piv, b, nc);
+    /* the second of two runs: the first pays the BLAS's start-up */
+    double dt = 0;
+    for (int run = 0; run < 2; run++) {
+      double complex *c = malloc(sizeof *c * (size_t)m * m);
+      if (!c) break;
+      for (size_t k = 0; k < (size_t)m * m; k++) c[k] = a[k];
+      t0 = now();
+      LAPACKE_zgesv(LAPACK_ROW_MAJOR, m, nc, c, m, piv, b, nc);
+      dt = now() - t0;
+      free(c);
+    }
     double r = (double)nu / m;
-    t_lu = (now() - t0) * r * r * r * ng;
+    t_lu = dt * r * r * r * ng;
   }
   free(a);
   free(b);
