@@ -194,8 +194,19 @@ static int load_mesh(const char *path, double h, const char *body, hd_mesh **hul
     return 0;
   }
   if (!ends_with(path, ".yaml") && !ends_with(path, ".yml")) {
-    *hull = hd_mesh_read(path, err, errlen);
-    return *hull ? 0 : -1;
+    /* A mesh file may carry its lid panels (all vertices at z = 0), as
+     * WAMIT's do: they go to the solver only, and the hull is re-oriented
+     * alone (the lid's edges would join it where it meets the waterline). */
+    hd_mesh *m = hd_mesh_read(path, err, errlen);
+    if (!m) return -1;
+    int rc = hd_mesh_split_lid(m, 1e-9, hull, lid);
+    hd_mesh_free(m);
+    if (rc) {
+      snprintf(err, errlen, "out of memory");
+      return -1;
+    }
+    if (*lid) hd_mesh_orient(*hull);
+    return 0;
   }
   *scene = 1;
   hd_model *md = hd_model_load(path, NULL, 0, err, errlen);

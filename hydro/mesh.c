@@ -57,6 +57,62 @@ hd_mesh *hd_mesh_merge(const hd_mesh *a, const hd_mesh *b) {
   return m;
 }
 
+/* The panels of m with flat_at_zero == want, vertices renumbered. */
+static hd_mesh *select_panels(const hd_mesh *m, const char *flat, int want) {
+  int np = 0;
+  for (int p = 0; p < m->npanel; p++) np += flat[p] == want;
+  int *map = malloc(sizeof *map * (size_t)(m->nvert ? m->nvert : 1));
+  if (!map) return NULL;
+  for (int i = 0; i < m->nvert; i++) map[i] = -1;
+  int nv = 0;
+  for (int p = 0; p < m->npanel; p++)
+    if (flat[p] == want)
+      for (int k = 0; k < 4; k++) {
+        int v = m->v[4 * p + k];
+        if (v >= 0 && map[v] < 0) map[v] = nv++;
+      }
+  hd_mesh *o = hd_mesh_alloc(nv, np);
+  if (o) {
+    for (int i = 0; i < m->nvert; i++)
+      if (map[i] >= 0) {
+        o->x[map[i]] = m->x[i];
+        o->y[map[i]] = m->y[i];
+        o->z[map[i]] = m->z[i];
+      }
+    int q = 0;
+    for (int p = 0; p < m->npanel; p++)
+      if (flat[p] == want) {
+        for (int k = 0; k < 4; k++) o->v[4 * q + k] = m->v[4 * p + k] < 0 ? -1 : map[m->v[4 * p + k]];
+        q++;
+      }
+  }
+  free(map);
+  return o;
+}
+
+int hd_mesh_split_lid(const hd_mesh *m, double tol, hd_mesh **hull, hd_mesh **lid) {
+  *hull = *lid = NULL;
+  char *flat = malloc((size_t)(m->npanel ? m->npanel : 1));
+  if (!flat) return HD_ENOMEM;
+  int nlid = 0;
+  for (int p = 0; p < m->npanel; p++) {
+    int nv = hd_mesh_panel_nv(m, p), at0 = 1;
+    for (int k = 0; k < nv; k++) at0 &= fabs(m->z[m->v[4 * p + k]]) <= tol;
+    flat[p] = (char)at0;
+    nlid += at0;
+  }
+  *hull = select_panels(m, flat, 0);
+  if (nlid) *lid = select_panels(m, flat, 1);
+  free(flat);
+  if (!*hull || (nlid && !*lid)) {
+    hd_mesh_free(*hull);
+    hd_mesh_free(*lid);
+    *hull = *lid = NULL;
+    return HD_ENOMEM;
+  }
+  return 0;
+}
+
 void hd_mesh_free(hd_mesh *m) {
   if (!m) return;
   free(m->x);

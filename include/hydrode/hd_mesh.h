@@ -43,6 +43,12 @@ hd_mesh *hd_mesh_from_panels(int npanel, const double *xyz, const int *nv, doubl
  * lid). NULL when out of memory or either is NULL. */
 hd_mesh *hd_mesh_merge(const hd_mesh *a, const hd_mesh *b);
 
+/* Split m into its hull and its BEM lid: panels with every vertex at z = 0
+ * (within tol, m) go to *lid (WAMIT's convention for irregular-frequency
+ * removal: the lid panels sit in the hull's file), the others to *hull.
+ * *lid is NULL when there is none. Returns 0 or HD_ENOMEM. */
+int hd_mesh_split_lid(const hd_mesh *m, double tol, hd_mesh **hull, hd_mesh **lid);
+
 /* Vertices of panel p (3 or 4). */
 int hd_mesh_panel_nv(const hd_mesh *m, int p);
 /* Unit normal (by the vertex order), area (m^2) and centroid (m) of panel p. */

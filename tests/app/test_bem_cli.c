@@ -111,6 +111,45 @@ static void test_box(void **st) {
   hd_mesh_free(m);
 }
 
+/* A .gdf carrying its lid panels (WAMIT's convention) gives the same
+ * database, hydrostatics included, as the generator's hull and lid. */
+static void test_gdf_lid(void **st) {
+  (void)st;
+  hd_barge_def d;
+  assert_int_equal(hd_barge_preset("owc4", &d), 0);
+  d.panel_size = 4;
+  char gdf[900], r1[900], r2[900], args[2000], err[256];
+  hd_mesh *h = hd_barge_mesh(&d, err, sizeof err), *l = hd_barge_lid(&d, err, sizeof err);
+  hd_mesh *b = hd_mesh_merge(h, l);
+  snprintf(gdf, sizeof gdf, "%s/owc4_lid.gdf", dir);
+  assert_int_equal(hd_mesh_write_gdf(b, gdf, 9.81, err, sizeof err), 0);
+  hd_mesh_free(b);
+  hd_mesh_free(h);
+  hd_mesh_free(l);
+  snprintf(r1, sizeof r1, "%s/gdf_lid", dir);
+  snprintf(r2, sizeof r2, "%s/gen_lid", dir);
+  snprintf(args, sizeof args, "bem '%s' --periods 6 --headings 30 -o '%s' -q", gdf, r1);
+  cli_result r = run_cli(dir, args);
+  assert_int_equal(r.code, 0);
+  assert_non_null(strstr(r.out, "153 lid panels"));
+  result_free(&r);
+  snprintf(args, sizeof args, "bem barge:owc4 --panel-size 4 --periods 6 --headings 30 -o '%s' -q", r2);
+  r = run_cli(dir, args);
+  assert_int_equal(r.code, 0);
+  result_free(&r);
+  static const char *ext[3] = {".1", ".3", ".hst"};
+  for (int k = 0; k < 3; k++) {
+    char a[1000], c[1000];
+    snprintf(a, sizeof a, "%s%s", r1, ext[k]);
+    snprintf(c, sizeof c, "%s%s", r2, ext[k]);
+    char *x = text(a), *y = text(c);
+    assert_true(strlen(x) > 100);
+    assert_string_equal(x, y);
+    free(x);
+    free(y);
+  }
+}
+
 /* A scene's mesh block: its rho, g and reference point are used. */
 static void test_scene(void **st) {
   (void)st;
@@ -173,6 +212,6 @@ int main(void) {
   char cmd[700];
   snprintf(cmd, sizeof cmd, "mkdir -p '%s'", dir);
   if (system(cmd) != 0) return 1;
-  const struct CMUnitTest tests[] = {cmocka_unit_test(test_box), cmocka_unit_test(test_scene), cmocka_unit_test(test_bad)};
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_box), cmocka_unit_test(test_gdf_lid), cmocka_unit_test(test_scene), cmocka_unit_test(test_bad)};
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
