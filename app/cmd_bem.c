@@ -34,7 +34,8 @@ static void usage(FILE *f) {
           "Radiation (A, B, A(0), A(inf)), hydrostatics and, with --headings, excitation of\n"
           "the hull in MESH (.gdf, .stl or barge:PRESET with PRESET box, owc4 or iti) or in\n"
           "a SCENE's hydro.mesh block, in deep water; writes ROOT.1, ROOT.3 and ROOT.hst\n"
-          "(WAMIT format, ULEN 1) that hydro-info and scenes read, and ROOT.h5 (BEMIO).\n"
+          "(WAMIT format, ULEN 1) that hydro-info and scenes read, the excitation's\n"
+          "Froude-Krylov and scattering parts in ROOT.3fk and ROOT.3sc, and ROOT.h5 (BEMIO).\n"
           "  --periods    wave periods in s: START:STEP:END or a comma list\n"
           "  --frequencies  or radian frequencies in rad/s, same forms\n"
           "  --headings   wave headings in degrees (direction travelled to), same forms\n"
@@ -108,7 +109,7 @@ typedef struct pool {
   int nw, nh;
   const double *w, *head;
   double *A, *B, *A0, *Ainf;
-  double complex *X;
+  double complex *X, *Xfk;
   pthread_mutex_t lock;
   int next, done, failed;
   int err_rc;
@@ -131,7 +132,8 @@ static void *worker(void *arg) {
     else {
       int j = k - 2;
       rc = hd_bem_solver_solve(p->s, p->w[j], p->nh, p->head, p->A + 36 * j, p->B + 36 * j,
-                        p->nh ? p->X + 6 * (size_t)p->nh * j : NULL, NULL, NULL, NULL, err, sizeof err);
+                        p->nh ? p->X + 6 * (size_t)p->nh * j : NULL,
+                        p->nh ? p->Xfk + 6 * (size_t)p->nh * j : NULL, NULL, NULL, err, sizeof err);
     }
     pthread_mutex_lock(&p->lock);
     p->done++;
@@ -335,7 +337,7 @@ int app_cmd_bem(int argc, char **argv) {
   hd_mesh *hull = NULL, *lid = NULL, *both = NULL;
   hd_bem_solver *solver = NULL;
   double *w = NULL, *A = NULL, *B = NULL;
-  double complex *X = NULL;
+  double complex *X = NULL, *Xfk = NULL;
   int rc = APP_EXIT_OK, scene = 0;
   double srho = 1025, sg = 9.81, sref[3] = {0, 0, 0};
   if (load_mesh(path, h, body, &hull, &lid, &srho, &sg, sref, &scene, err, sizeof err)) {
@@ -380,15 +382,16 @@ int app_cmd_bem(int argc, char **argv) {
   A = malloc(sizeof *A * 36 * nw);
   B = malloc(sizeof *B * 36 * nw);
   X = nh ? malloc(sizeof *X * 6 * (size_t)nh * nw) : NULL;
+  Xfk = nh ? malloc(sizeof *Xfk * 6 * (size_t)nh * nw) : NULL;
   double A0[36], Ainf[36];
-  if (!w || !A || !B || (nh && !X)) {
+  if (!w || !A || !B || (nh && (!X || !Xfk))) {
     app_report(path, "out of memory");
     rc = APP_EXIT_NUMERIC;
     goto done;
   }
   for (int k = 0; k < nh; k++) head[k] *= M_PI / 180;
   for (int k = 0; k < nw; k++) w[k] = per[k];
-  pool p = {solver, nw, nh, w, head, A, B, A0, Ainf, X, PTHREAD_MUTEX_INITIALIZER, 0, 0, 0, 0, ""};
+  pool p = {solver, nw, nh, w, head, A, B, A0, Ainf, X, Xfk, PTHREAD_MUTEX_INITIALIZER, 0, 0, 0, 0, ""};
   pthread_t *tid = malloc(sizeof *tid * threads);
   int started = 0;
   double t1 = now();
@@ -416,7 +419,7 @@ int app_cmd_bem(int argc, char **argv) {
   hd_mesh_hydrostatics hs;
   const double zero[3] = {0, 0, 0};
   hd_mesh_hydrostatics_compute(hull, def.rho, def.g, def.ref, 0.0, zero, &hs);
-  hd_bem_table t = {def.rho, def.g, nw, w, A, B, A0, Ainf, nh, head, X, hs.C, digits};
+  hd_bem_table t = {def.rho, def.g, nw, w, A, B, A0, Ainf, nh, head, X, hs.C, digits, Xfk};
   if (hd_bem_write_wamit(root, &t, err, sizeof err)) {
     app_report(root, err);
     rc = APP_EXIT_INPUT;
@@ -430,7 +433,7 @@ int app_cmd_bem(int argc, char **argv) {
     goto done;
   }
   printf("wrote %s.1%s, .hst%s in %.1f s (%.2f s per frequency per thread)\n", root,
-         nh ? ", .3" : "", h5 ? ", .h5" : "", now() - t0, (now() - t1) * threads / (nw + 2));
+         nh ? ", .3, .3fk, .3sc" : "", h5 ? ", .h5" : "", now() - t0, (now() - t1) * threads / (nw + 2));
 done:
   hd_bem_solver_free(solver);
   hd_mesh_free(hull);
@@ -442,6 +445,7 @@ done:
   free(A);
   free(B);
   free(X);
+  free(Xfk);
   (void)scene;
   return rc;
 }

@@ -27,6 +27,36 @@ static double matrix_entry(const double *M, int i, int j) {
   return fabs(v) <= ROUNDOFF * sqrt(fabs(M[7 * i] * M[7 * j])) ? 0.0 : v;
 }
 
+/* ROOT + ext in the .3 format: X - Xm (Xm may be NULL) per unit amplitude. */
+static int write_excitation(const char *root, const char *ext, const hd_bem_table *t,
+                            const double complex *X, const double complex *Xm, int pr, char *err,
+                            size_t errlen) {
+  char path[4096];
+  snprintf(path, sizeof path, "%s%s", root, ext);
+  FILE *f = fopen(path, "w");
+  if (!f) return open_fail(path, err, errlen);
+  size_t per_w = (size_t)t->nhead * 6;
+  for (int k = 0; k < t->nw; k++) {
+    double per = 2 * M_PI / t->w[k], big[2] = {0, 0};
+    for (size_t q = 0; q < per_w; q++) {
+      double complex v = X[k * per_w + q] - (Xm ? Xm[k * per_w + q] : 0);
+      big[(q % 6) / 3] = fmax(big[(q % 6) / 3], cabs(v));
+    }
+    for (int h = 0; h < t->nhead; h++)
+      for (int i = 0; i < 6; i++) {
+        size_t at = k * per_w + 6 * (size_t)h + i;
+        double complex v = X[at] - (Xm ? Xm[at] : 0);
+        double re = creal(v), im = cimag(v), tiny = ROUNDOFF * big[i / 3];
+        double complex x = ((fabs(re) <= tiny ? 0.0 : re) + I * (fabs(im) <= tiny ? 0.0 : im)) /
+                           (t->rho * t->g);
+        fprintf(f, "%20.12e %20.12e %5d %.*e %.*e %.*e %.*e\n", per, t->head[h] * 180 / M_PI,
+                i + 1, pr, cabs(x), pr, carg(x) * 180 / M_PI, pr, creal(x), pr, cimag(x));
+      }
+  }
+  if (fclose(f) != 0) return open_fail(path, err, errlen);
+  return HD_OK;
+}
+
 int hd_bem_write_wamit(const char *root, const hd_bem_table *t, char *err, size_t errlen) {
   if (!root || !t || !(t->rho > 0) || !(t->g > 0) || t->nw < 0 || t->nhead < 0 ||
       (t->nw > 0 && (!t->w || !t->A || !t->B)) || (t->nhead > 0 && (!t->head || !t->X))) {
@@ -71,23 +101,9 @@ int hd_bem_write_wamit(const char *root, const hd_bem_table *t, char *err, size_
     if (fclose(f) != 0) return open_fail(path, err, errlen);
   }
   if (t->nhead == 0) return HD_OK;
-  snprintf(path, sizeof path, "%s.3", root);
-  f = fopen(path, "w");
-  if (!f) return open_fail(path, err, errlen);
-  for (int k = 0; k < t->nw; k++) {
-    double per = 2 * M_PI / t->w[k], big[2] = {0, 0};
-    const double complex *Xk = t->X + (size_t)k * t->nhead * 6;
-    for (int h = 0; h < t->nhead; h++)
-      for (int i = 0; i < 6; i++) big[i / 3] = fmax(big[i / 3], cabs(Xk[6 * h + i]));
-    for (int h = 0; h < t->nhead; h++)
-      for (int i = 0; i < 6; i++) {
-        double re = creal(Xk[6 * h + i]), im = cimag(Xk[6 * h + i]), tiny = ROUNDOFF * big[i / 3];
-        double complex x = ((fabs(re) <= tiny ? 0.0 : re) + I * (fabs(im) <= tiny ? 0.0 : im)) /
-                           (t->rho * t->g);
-        fprintf(f, "%20.12e %20.12e %5d %.*e %.*e %.*e %.*e\n", per, t->head[h] * 180 / M_PI,
-                i + 1, pr, cabs(x), pr, carg(x) * 180 / M_PI, pr, creal(x), pr, cimag(x));
-      }
-  }
-  if (fclose(f) != 0) return open_fail(path, err, errlen);
-  return HD_OK;
+  int rc = write_excitation(root, ".3", t, t->X, NULL, pr, err, errlen);
+  if (!rc && t->X_fk) rc = write_excitation(root, ".3fk", t, t->X_fk, NULL, pr, err, errlen);
+  if (!rc && t->X_fk) rc = write_excitation(root, ".3sc", t, t->X, t->X_fk, pr, err, errlen);
+  return rc;
 }
+

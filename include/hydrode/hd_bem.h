@@ -142,13 +142,16 @@ typedef struct hd_bem_table {
                                (hd_mesh_hydrostatics_compute with mass 0, as WAMIT with VCG = 0
                                and as HydroDyn wants it), or NULL: no .hst */
   int digits;               /* significant digits of the coefficients written, 1..17; 0: 13 */
+  const double _Complex *X_fk; /* [nw][nhead][6] its Froude-Krylov part, or NULL: no .3fk/.3sc */
 } hd_bem_table;
 
 /* Write ROOT.1 (and ROOT.3 when nhead > 0) in WAMIT's numeric format with
  * ULEN = 1, as hydro/wamit.c reads them: .1 lines "PER I J Abar Bbar" with
  * Abar = A / rho, Bbar = B / (rho w), PER = -1 for w = 0 and 0 for infinity
  * (no damping column); .3 lines "PER BETA I Mod Pha Re Im" with X / (rho g),
- * BETA and Pha in degrees; and ROOT.hst when t->C is given, lines "I J Cbar"
+ * BETA and Pha in degrees; with t->X_fk also ROOT.3fk (the Froude-Krylov
+ * part) and ROOT.3sc (the scattering part, X - X_fk), WAMIT's names for
+ * them, in the .3 format; and ROOT.hst when t->C is given, lines "I J Cbar"
  * with Cbar = C / (rho g) (ULEN 1); t->digits significant digits (13 when 0). Returns 0,
  * HD_EINVAL (bad table) or HD_EIO with the file named in err. */
 int hd_bem_write_wamit(const char *root, const hd_bem_table *t, char *err, size_t errlen);

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the hydro databases of this folder with hydrode's own panel BEM
 # solver (docs/theory/bem.md): WAMIT-format .1 (added mass, damping, A(0),
-# A(inf)), .3 (excitation) and .hst (buoyancy restoring), ULEN 1.
+# A(inf)), .3 (excitation; its Froude-Krylov and scattering parts in .3fk and
+# .3sc) and .hst (buoyancy restoring), ULEN 1.
 #   iti_barge   the closed ITI Energy barge: 40 x 40 x 10 m at 4 m draft, the
 #               moonpool capped 0.01 m below still water as in OpenFAST's
 #               WAMIT model (`barge:iti`)

@@ -60,6 +60,41 @@ static void test_box(void **st) {
   assert_true(fabs(db->A[36 + 14] - A[14]) < 1e-9 * A[14]);
   assert_true(fabs(db->B[36 + 14] - B[14]) < 1e-9 * B[14]);
   assert_true(fabs(db->X_re[(1 * 2 + 1) * 6 + 2] - creal(X[6 + 2])) < 1e-9 * cabs(X[6 + 2]));
+  /* .3fk + .3sc = .3, line by line, and .3fk is the library's Froude-Krylov part. */
+  {
+    double complex Xfk[12];
+    assert_int_equal(hd_bem_excitation(m, &def, db->w[1], 2, h, NULL, Xfk, NULL, NULL, 0), 0);
+    char p3[900], pfk[900], psc[900];
+    snprintf(p3, sizeof p3, "%s.3", root);
+    snprintf(pfk, sizeof pfk, "%s.3fk", root);
+    snprintf(psc, sizeof psc, "%s.3sc", root);
+    FILE *f3 = fopen(p3, "r"), *ffk = fopen(pfk, "r"), *fsc = fopen(psc, "r");
+    assert_true(f3 && ffk && fsc);
+    double v[3][7];
+    int lines = 0, checked = 0;
+    while (fscanf(f3, "%lf %lf %lf %lf %lf %lf %lf", &v[0][0], &v[0][1], &v[0][2], &v[0][3], &v[0][4], &v[0][5], &v[0][6]) == 7) {
+      assert_int_equal(fscanf(ffk, "%lf %lf %lf %lf %lf %lf %lf", &v[1][0], &v[1][1], &v[1][2], &v[1][3], &v[1][4], &v[1][5], &v[1][6]), 7);
+      assert_int_equal(fscanf(fsc, "%lf %lf %lf %lf %lf %lf %lf", &v[2][0], &v[2][1], &v[2][2], &v[2][3], &v[2][4], &v[2][5], &v[2][6]), 7);
+      double scale = fmax(fabs(v[0][3]), fabs(v[1][3])) + 1e-300;
+      assert_true(fabs(v[1][5] + v[2][5] - v[0][5]) <= 1e-11 * scale);
+      assert_true(fabs(v[1][6] + v[2][6] - v[0][6]) <= 1e-11 * scale);
+      if (fabs(v[0][0] - 12) < 1e-9) { /* T 12 s: the library's X_fk (database units / rho g) */
+        int hh = fabs(v[0][1]) < 1e-9 ? 0 : 1, i = (int)v[0][2] - 1;
+        double complex x = Xfk[6 * hh + i] / (1025 * 9.81);
+        double big = 0;
+        for (int q = 0; q < 12; q++) big = fmax(big, cabs(Xfk[q]) / (1025 * 9.81));
+        assert_true(cabs(v[1][5] + I * v[1][6] - x) <= 1e-9 * big);
+        checked++;
+      }
+      lines++;
+    }
+    fclose(f3);
+    fclose(ffk);
+    fclose(fsc);
+    printf("  .3fk + .3sc = .3 on %d lines; .3fk = the library's X_fk on %d\n", lines, checked);
+    assert_int_equal(lines, 36);
+    assert_int_equal(checked, 12);
+  }
   /* .hst: the hull's buoyancy restoring from the mesh (rho g A_wp in heave). */
   hd_mesh_hydrostatics hs;
   const double o[3] = {0, 0, 0};

@@ -18,8 +18,10 @@
 #include "test_cli_util.h"
 #include "test_util.h"
 
-static const char *const shipped[] = {"iti_barge.1", "iti_barge.3", "iti_barge.hst",
-                                      "owc4_barge.1", "owc4_barge.3", "owc4_barge.hst"};
+static const char *const shipped[] = {"iti_barge.1",   "iti_barge.3",   "iti_barge.3fk",
+                                      "iti_barge.3sc", "iti_barge.hst", "owc4_barge.1",
+                                      "owc4_barge.3",  "owc4_barge.3fk", "owc4_barge.3sc",
+                                      "owc4_barge.hst"};
 
 static void test_regenerate(void **st) {
   (void)st;
