@@ -19,8 +19,20 @@
 
 static char dir[600];
 
-/* The file at path as a string (caller frees). */
-static char *text(const char *path) { return slurp(path); }
+/* ROOT1 and ROOT2's .1, .3 and .hst are the same, byte for byte. */
+static void same_database(const char *root1, const char *root2) {
+  static const char *ext[3] = {".1", ".3", ".hst"};
+  for (int k = 0; k < 3; k++) {
+    char a[1000], b[1000];
+    snprintf(a, sizeof a, "%s%s", root1, ext[k]);
+    snprintf(b, sizeof b, "%s%s", root2, ext[k]);
+    char *x = slurp(a), *y = slurp(b);
+    assert_true(strlen(x) > 100);
+    assert_string_equal(x, y);
+    free(x);
+    free(y);
+  }
+}
 
 static void test_box(void **st) {
   (void)st;
@@ -115,17 +127,7 @@ static void test_box(void **st) {
   r = run_cli(dir, args);
   assert_int_equal(r.code, 0);
   result_free(&r);
-  static const char *ext[3] = {".1", ".3", ".hst"};
-  for (int k = 0; k < 3; k++) {
-    char a[1000], b[1000];
-    snprintf(a, sizeof a, "%s%s", root1, ext[k]);
-    snprintf(b, sizeof b, "%s%s", root2, ext[k]);
-    char *x = text(a), *y = text(b);
-    assert_true(strlen(x) > 100);
-    assert_string_equal(x, y);
-    free(x);
-    free(y);
-  }
+  same_database(root1, root2);
   db = hd_wamit_read(root1, 1025, 9.81, 1, err, sizeof err);
   assert_non_null(db);
   hd_mesh *lid = hd_barge_lid(&d, NULL, 0), *both = hd_mesh_merge(m, lid);
@@ -172,17 +174,7 @@ static void test_gdf_lid(void **st) {
   r = run_cli(dir, args);
   assert_int_equal(r.code, 0);
   result_free(&r);
-  static const char *ext[3] = {".1", ".3", ".hst"};
-  for (int k = 0; k < 3; k++) {
-    char a[1000], c[1000];
-    snprintf(a, sizeof a, "%s%s", r1, ext[k]);
-    snprintf(c, sizeof c, "%s%s", r2, ext[k]);
-    char *x = text(a), *y = text(c);
-    assert_true(strlen(x) > 100);
-    assert_string_equal(x, y);
-    free(x);
-    free(y);
-  }
+  same_database(r1, r2);
 }
 
 /* A scene's mesh block: its rho, g and reference point are used. */
