@@ -60,6 +60,7 @@ set(HD_SOURCES
   hydro/nonlinear_fk.c
   hydro/bem/green_deep.c
   hydro/bem/green_table.c
+  hydro/bem/green_finite.c
   hydro/bem/rankine.c
   hydro/bem/bem_radiation.c
   hydro/bem/bem_solver.c

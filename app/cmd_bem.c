@@ -30,6 +30,7 @@ static void usage(FILE *f) {
           "                   [--headings LIST]\n"
           "                   [--rho RHO] [--g G] [--ref X,Y,Z] [--panel-size H] [--body NAME]\n"
           "                   [--threads N] [--no-lid] [--no-symmetry] [--digits N] [--h5] [-q]\n"
+          "                   [--depth H]\n"
           "\n"
           "Radiation (A, B, A(0), A(inf)), hydrostatics and, with --headings, excitation of\n"
           "the hull in MESH (.gdf, .stl or barge:PRESET with PRESET box, owc4 or iti) or in\n"
@@ -49,7 +50,9 @@ static void usage(FILE *f) {
           "  --no-symmetry  solve the full system even when the hull is symmetric\n"
           "  --digits     significant digits written (default 7, as WAMIT's own files)\n"
           "  --h5         also write ROOT.h5 (WEC-Sim BEMIO)\n"
-          "  -q           no progress bar\n");
+          "  -q           no progress bar\n"
+          "  --depth      water depth in m (default inf: deep water); finite depth writes no\n"
+          "               A(0), A(inf) (not available there)\n");
 }
 
 /* START:STEP:END (END included to within STEP/1000) or a,b,c; -1 on bad text. */
@@ -125,7 +128,8 @@ static void *worker(void *arg) {
     char err[1024] = "";
     double Bx[36];
     int rc;
-    if (k == 0) rc = hd_bem_solver_solve(p->s, 0.0, 0, NULL, p->A0, Bx, NULL, NULL, NULL, NULL, err, sizeof err);
+    if (k < 2 && !p->A0) rc = 0; /* finite depth: no limits */
+    else if (k == 0) rc = hd_bem_solver_solve(p->s, 0.0, 0, NULL, p->A0, Bx, NULL, NULL, NULL, NULL, err, sizeof err);
     else if (k == 1)
       rc = hd_bem_solver_solve(p->s, INFINITY, 0, NULL, p->Ainf, Bx, NULL, NULL, NULL, NULL, err, sizeof err);
     else {
@@ -251,7 +255,7 @@ int app_cmd_bem(int argc, char **argv) {
                 !strcmp(a, "--headings") ||
                 !strcmp(a, "--rho") || !strcmp(a, "--g") || !strcmp(a, "--ref") ||
                 !strcmp(a, "--panel-size") || !strcmp(a, "--threads") || !strcmp(a, "--digits") ||
-                !strcmp(a, "--body");
+                !strcmp(a, "--body") || !strcmp(a, "--depth");
     if (takes && !v) {
       fprintf(stderr, "hydrode: bem: %s needs a value\n", a);
       return APP_EXIT_INPUT;
@@ -265,6 +269,7 @@ int app_cmd_bem(int argc, char **argv) {
     else if (!strcmp(a, "--rho")) rho = strtod(v, &e);
     else if (!strcmp(a, "--g")) g = strtod(v, &e);
     else if (!strcmp(a, "--panel-size")) h = strtod(v, &e);
+    else if (!strcmp(a, "--depth")) def.depth = strtod(v, &e);
     else if (!strcmp(a, "--threads") || !strcmp(a, "--digits")) {
       long n = strtol(v, &e, 10);
       if (!*e && (n < 1 || n > (a[2] == 't' ? 256 : 17))) {
@@ -388,7 +393,8 @@ int app_cmd_bem(int argc, char **argv) {
   }
   for (int k = 0; k < nh; k++) head[k] *= M_PI / 180;
   for (int k = 0; k < nw; k++) w[k] = per[k];
-  pool p = {solver, nw, nh, w, head, A, B, A0, Ainf, X, PTHREAD_MUTEX_INITIALIZER, 0, 0, 0, 0, ""};
+  int deep = !(def.depth > 0 && isfinite(def.depth));
+  pool p = {solver, nw, nh, w, head, A, B, deep ? A0 : NULL, deep ? Ainf : NULL, X, PTHREAD_MUTEX_INITIALIZER, 0, 0, 0, 0, ""};
   pthread_t *tid = malloc(sizeof *tid * threads);
   int started = 0;
   double t1 = now();
@@ -416,7 +422,7 @@ int app_cmd_bem(int argc, char **argv) {
   hd_mesh_hydrostatics hs;
   const double zero[3] = {0, 0, 0};
   hd_mesh_hydrostatics_compute(hull, def.rho, def.g, def.ref, 0.0, zero, &hs);
-  hd_bem_table t = {def.rho, def.g, nw, w, A, B, A0, Ainf, nh, head, X, hs.C, digits};
+  hd_bem_table t = {def.rho, def.g, nw, w, A, B, deep ? A0 : NULL, deep ? Ainf : NULL, nh, head, X, hs.C, digits};
   if (hd_bem_write_wamit(root, &t, err, sizeof err)) {
     app_report(root, err);
     rc = APP_EXIT_INPUT;

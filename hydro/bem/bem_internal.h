@@ -36,6 +36,42 @@ void hd_bem_wave_integral_fast(double X, double Y, double *F, double *FX);
 void hd_bem_green_wave_fast(double K, const double x[3], const double xi[3], double complex *gw,
                             double complex grad[3]);
 
+/* ---- finite depth h (green_finite.c) ---------------------------------------
+ * G = 1/r + 1/r1 + Gw_h (time factor exp(-i w t), seabed z = -h, r1 the image
+ * in z = 0), K = w^2/g, k0 tanh(k0 h) = K; method in docs/theory/bem.md
+ * ("Finite depth"). */
+typedef void (*bem_green_deep_fn)(double K, const double x[3], const double xi[3],
+                                  double complex *gw, double complex grad[3]);
+
+/* k0, the real root of k tanh(k h) = K (K for h = infinity; 0 for K <= 0). */
+double hd_bem_wavenumber(double K, double h);
+/* k_n, n >= 1, the root of k tan(k h) = -K in ((n - 1/2) pi/h, n pi/h). */
+double hd_bem_evanescent(double K, double h, int n);
+/* Modified Bessel functions K0(x), K1(x), x > 0 (series below 2, trapezoidal
+ * rule on int_0^inf exp(-x cosh t) cosh(nu t) dt above; about 1e-14). */
+void hd_bem_bessel_k01(double x, double *k0, double *k1);
+
+/* Gw_h and its gradient with respect to x, as hd_bem_green_wave with the depth
+ * h (m) added; x and xi in -h < z <= 0. The integral form (the deep-water
+ * wave part plus a principal-value integral decaying like e^{-kh}) for R < h/2,
+ * the eigenfunction series for R >= h/2; h = INFINITY or K h > 1000 give
+ * hd_bem_green_wave. */
+void hd_bem_green_wave_depth(double K, double h, const double x[3], const double xi[3],
+                             double complex *gw, double complex grad[3]);
+/* The same with dGw/dzeta (the source point's depth; Gw_h is not a function of
+ * z + zeta alone, unlike the deep-water one) in *gzeta (may be NULL; needs
+ * grad), the deep-water part from hd_bem_green_wave_fast when fast (the
+ * solver's call). */
+void hd_bem_green_wave_depth_ex(double K, double h, const double x[3], const double xi[3],
+                                double complex *gw, double complex grad[3],
+                                double complex *gzeta, int fast);
+/* The two evaluations on their own (tests): the integral form (any R; slow for
+ * R >> h) and the eigenfunction series (R > 0; slow for R << h). */
+void hd_bem_green_depth_integral(double K, double h, const double x[3], const double xi[3],
+                                 double complex *gw, double complex grad[3]);
+void hd_bem_green_depth_series(double K, double h, const double x[3], const double xi[3],
+                               double complex *gw, double complex grad[3]);
+
 /* Exact integrals over the flat polygon with nv (3 or 4) vertices v[3 k + c]
  * (m) of 1/|p - q| (m) and of its gradient with respect to p (dimensionless),
  * p the field point (Newman 1986's closed forms: edge logarithms plus the

@@ -211,6 +211,8 @@ int hd_bem_solver_create(const hd_mesh *m, const hd_bem_def *def, hd_bem_solver 
       isnan(def->ref[0] + def->ref[1] + def->ref[2]) || isinf(def->ref[0] + def->ref[1] + def->ref[2]))
     return fail(err, errlen, HD_EINVAL, "bad BEM definition (rho %g, g %g, near %g)", def->rho,
                 def->g, def->near);
+  if (!(def->depth >= 0))
+    return fail(err, errlen, HD_EINVAL, "bad water depth %g m (0 or inf: infinite depth)", def->depth);
   hd_bem_solver *s = calloc(1, sizeof *s);
   if (!s) return HD_ENOMEM;
   s->def = *def;
@@ -218,7 +220,15 @@ int hd_bem_solver_create(const hd_mesh *m, const hd_bem_def *def, hd_bem_solver 
   /* The tabulated wave term (hd_bem_green_wave_fast, hydro/bem/green_table.c)
    * has the same signature: this is the one place to switch. */
   s->green = hd_bem_green_wave_fast;
+  s->depth = def->depth > 0 ? def->depth : INFINITY;
   int rc = collect_panels(s, m, err, errlen);
+  for (int p = 0; !rc && isfinite(s->depth) && p < s->nw; p++)
+    for (int k = 0; k < s->P[p].nv; k++)
+      if (!(s->P[p].v[3 * k + 2] > -s->depth)) {
+        rc = fail(err, errlen, HD_EINVAL, "panel %d reaches the seabed (z = %g m, depth %g m)",
+                  s->P[p].mesh_index + 1, s->P[p].v[3 * k + 2], s->depth);
+        break;
+      }
   if (!rc) rc = bem_symmetry_setup(s, def->symmetry);
   if (!rc) {
     size_t nn = (size_t)s->ng * s->nr * s->nr;
@@ -287,7 +297,9 @@ void bem_wave_panel(const hd_bem_solver *s, double K, const double x[3], int xli
     const double *xq = nq == 1 ? p->c : p->q[q];
     double wq = nq == 1 ? p->area : p->qw[q];
     double complex gw, gg[3];
-    s->green(K, x, xq, &gw, dw ? gg : NULL);
+    if (isfinite(s->depth)) /* gg[2] becomes dGw/dzeta: Gw_h is not a function of z + zeta */
+      hd_bem_green_wave_depth_ex(K, s->depth, x, xq, &gw, dw ? gg : NULL, dw ? &gg[2] : NULL, 1);
+    else s->green(K, x, xq, &gw, dw ? gg : NULL);
     if (logsub) {
       double R = hypot(x[0] - xq[0], x[1] - xq[1]);
       gw += 2.0 * K * (log(R) + K * R);
@@ -317,12 +329,17 @@ int bem_solve_timed(const hd_bem_solver *s, double omega, int nhead, const doubl
     return fail(err, errlen, HD_EINVAL, "bad heading list (%d headings)", nhead);
   if (want_x && (!(omega > 0) || isinf(omega)))
     return fail(err, errlen, HD_EINVAL, "excitation needs a finite omega > 0 (got %g)", omega);
+  if (isfinite(s->depth) && (!(omega > 0) || isinf(omega)))
+    return fail(err, errlen, HD_EINVAL,
+                "omega %g rad/s: the limits omega = 0 and infinity are not available in finite "
+                "depth (%g m)", omega, s->depth);
   int nh = want_x ? nhead : 0;
   for (int h = 0; h < nh; h++)
     if (!isfinite(heading[h])) return fail(err, errlen, HD_EINVAL, "heading %d is not finite", h + 1);
   const hd_bem_def *def = &s->def;
   int inf = isinf(omega);
   double K = inf ? 0.0 : omega * omega / def->g;
+  double k0 = hd_bem_wavenumber(K, s->depth); /* K in deep water */
   int ng = s->ng, nr = s->nr, nw = s->nw;
   /* At infinite frequency G vanishes on z = 0, so lid sources do nothing
    * (and no irregular frequency exists): the lid is left out. */
@@ -357,9 +374,17 @@ int bem_solve_timed(const hd_bem_solver *s, double omega, int nhead, const doubl
     for (int k = 0; k < 6; k++) q[(size_t)nc * i + k] = g[k];
     for (int h = 0; h < nh; h++) {
       double cb = cos(heading[h]), sb = sin(heading[h]);
-      double complex pI =
-          -I * def->g / omega * cexp(K * p->c[2] + I * K * (p->c[0] * cb + p->c[1] * sb));
-      double complex dn = pI * K * (p->n[2] + I * (p->n[0] * cb + p->n[1] * sb));
+      double complex pI, dn;
+      if (isfinite(s->depth)) { /* cosh k0(z + h) / cosh k0 h, k0 tanh k0 h = K */
+        double h = s->depth, z = p->c[2], e = exp(-2.0 * k0 * (z + h)), d = 1.0 + exp(-2.0 * k0 * h);
+        double complex ph = -I * def->g / omega * cexp(I * k0 * (p->c[0] * cb + p->c[1] * sb));
+        double ez = exp(k0 * z) / d;
+        pI = ph * ez * (1.0 + e);
+        dn = k0 * ph * ez * ((1.0 - e) * p->n[2] + (1.0 + e) * I * (p->n[0] * cb + p->n[1] * sb));
+      } else {
+        pI = -I * def->g / omega * cexp(K * p->c[2] + I * K * (p->c[0] * cb + p->c[1] * sb));
+        dn = pI * K * (p->n[2] + I * (p->n[0] * cb + p->n[1] * sb));
+      }
       phiI[(size_t)nh * i + h] = pI;
       q[(size_t)nc * i + 6 + h] = -dn;
     }

@@ -45,6 +45,7 @@ struct hd_bem_solver {
    * for wetted columns. [ng][nr][nr]. */
   double *S, *D;
   bem_green_fn green;
+  double depth;     /* m, INFINITY in deep water; finite: hd_bem_green_wave_depth_fast */
 };
 
 static inline int bem_chi(int s, int r) { return __builtin_popcount((unsigned)(s & r)) & 1 ? -1 : 1; }

@@ -35,9 +35,12 @@ typedef struct hd_bem_def {
   int symmetry;  /* 1: solve 2 or 4 smaller systems when the mesh (hull and lid) is symmetric about
                     x = 0 and/or y = 0 (detected from the geometry, 1e-9 of its size); 0: always the
                     full system. Default 1 */
+  double depth;  /* m, water depth h (seabed z = -h); 0 or INFINITY: infinite depth, the default.
+                    Finite depth needs every panel above the seabed and 0 < omega < infinity
+                    (the limits omega = 0 and infinity are not available there) */
 } hd_bem_def;
 
-/* rho 1025, g 9.81, ref at the origin, near 4, lid 1, symmetry 1. */
+/* rho 1025, g 9.81, ref at the origin, near 4, lid 1, symmetry 1, depth 0 (infinite). */
 hd_bem_def hd_bem_default(void);
 
 /* ---- the reusable solver ------------------------------------------------- */

@@ -1,0 +1,191 @@
+/* The BEM solver in water of finite depth (hd_bem_def.depth; Green function
+ * hydro/bem/green_finite.c, incident wave cosh k0(z+h)/cosh k0h).
+ *
+ * Independent answers:
+ *  - deep limit: depth 1e4 m reproduces the infinite-depth A, B, X (the
+ *    seabed's influence there is below 1e-6);
+ *  - energy (Newman 1962's far-field relation, valid in any depth):
+ *      B_jj = k0 / (8 pi rho g Cg) int_0^2pi |X_j(beta)|^2 dbeta,
+ *      Cg = (w / 2k0) (1 + 2 k0 h / sinh 2 k0 h),
+ *    the damping from the hull pressure against the excitation's heading
+ *    integral (24 headings), ITI barge at 2 m panels, w = 0.7 rad/s, depth
+ *    15 and 10 m (k0 h 0.99 and 0.77): within 1 % (deep water, the same
+ *    mesh: surge -1.2 %, so the residual is the discretisation's);
+ *  - Haskind: the excitation from the diffraction solution against the one
+ *    from the radiation potentials and the finite-depth incident wave, 0.5 %;
+ *  - physics: heave added mass of the flat barge grows as the gap under it
+ *    narrows (h = 30, 15, 10 m at 4 m draft), and the deeper the water the
+ *    closer to the deep value;
+ *  - bad input: a negative depth, a hull reaching the seabed, omega = 0 or
+ *    infinity in finite depth. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include <hydrode/hd_bem.h>
+#include <hydrode/hd_error.h>
+#include <hydrode/hd_mesh.h>
+
+static hd_mesh *barge(double ps) {
+  hd_barge_def d;
+  assert_int_equal(hd_barge_preset("iti", &d), 0);
+  d.panel_size = ps;
+  char err[256] = "";
+  hd_mesh *m = hd_barge_mesh(&d, err, sizeof err);
+  if (!m) printf("  %s\n", err);
+  assert_non_null(m);
+  return m;
+}
+
+static hd_bem_solver *make(const hd_mesh *m, double depth) {
+  hd_bem_def def = hd_bem_default();
+  def.depth = depth;
+  def.ref[2] = -1.0;
+  hd_bem_solver *s = NULL;
+  char err[256] = "";
+  int rc = hd_bem_solver_create(m, &def, &s, err, sizeof err);
+  if (rc) printf("  %s\n", err);
+  assert_int_equal(rc, 0);
+  return s;
+}
+
+#define NH 24
+
+static void solve(const hd_bem_solver *s, double w, double A[36], double B[36],
+                  double complex X[6 * NH], double complex Xh[6 * NH]) {
+  double head[NH];
+  for (int k = 0; k < NH; k++) head[k] = 2 * M_PI * k / NH;
+  char err[256] = "";
+  int rc = hd_bem_solver_solve(s, w, NH, head, A, B, X, NULL, Xh, NULL, err, sizeof err);
+  if (rc) printf("  %s\n", err);
+  assert_int_equal(rc, 0);
+}
+
+static double kwave(double K, double h) {
+  if (isinf(h)) return K;
+  double k = K > 1 / h ? K : sqrt(K / h);
+  for (int i = 0; i < 100; i++) k -= (k * tanh(k * h) - K) / (tanh(k * h) + k * h / pow(cosh(k * h), 2));
+  return k;
+}
+
+static void test_deep_limit(void **st) {
+  (void)st;
+  hd_mesh *m = barge(4.0);
+  hd_bem_solver *sd = make(m, 0.0), *sf = make(m, 1e4);
+  const double ws[2] = {0.35, 0.6}; /* K h = 125, 367 */
+  for (int k = 0; k < 2; k++) {
+    double A[2][36], B[2][36];
+    double complex X[2][6 * NH], Xh[2][6 * NH];
+    solve(sd, ws[k], A[0], B[0], X[0], Xh[0]);
+    solve(sf, ws[k], A[1], B[1], X[1], Xh[1]);
+    double sa = 0, sb = 0, sx = 0, ea = 0, eb = 0, ex = 0;
+    for (int i = 0; i < 36; i++) {
+      sa = fmax(sa, fabs(A[0][i]));
+      sb = fmax(sb, fabs(B[0][i]));
+    }
+    for (int i = 0; i < 6 * NH; i++) sx = fmax(sx, cabs(X[0][i]));
+    for (int i = 0; i < 36; i++) {
+      ea = fmax(ea, fabs(A[1][i] - A[0][i]) / sa);
+      eb = fmax(eb, fabs(B[1][i] - B[0][i]) / sb);
+    }
+    for (int i = 0; i < 6 * NH; i++) ex = fmax(ex, cabs(X[1][i] - X[0][i]) / sx);
+    printf("  w %.1f: depth 1e4 m vs deep: A %.1e, B %.1e, X %.1e (of the largest entry)\n", ws[k],
+           ea, eb, ex);
+    assert_true(ea < 1e-6 && eb < 1e-6 && ex < 1e-6);
+  }
+  hd_bem_solver_free(sd);
+  hd_bem_solver_free(sf);
+  hd_mesh_free(m);
+}
+
+static void test_energy_haskind(void **st) {
+  (void)st;
+  hd_mesh *m = barge(2.0);
+  const double hs[3] = {INFINITY, 15.0, 10.0}, w = 0.7, g = 9.81, rho = 1025;
+  for (int c = 0; c < 3; c++) {
+    hd_bem_solver *s = make(m, hs[c]);
+    double A[36], B[36];
+    double complex X[6 * NH], Xh[6 * NH];
+    solve(s, w, A, B, X, Xh);
+    double K = w * w / g, k0 = kwave(K, hs[c]);
+    double cg = isinf(hs[c]) ? w / (2 * K) : w / (2 * k0) * (1 + 2 * k0 * hs[c] / sinh(2 * k0 * hs[c]));
+    const int dofs[3] = {0, 2, 4};
+    for (int d = 0; d < 3; d++) {
+      int j = dofs[d];
+      double sum = 0, eh = 0, sx = 0;
+      for (int k = 0; k < NH; k++) sum += pow(cabs(X[6 * k + j]), 2) * 2 * M_PI / NH;
+      for (int k = 0; k < NH; k++) sx = fmax(sx, cabs(X[6 * k + j]));
+      for (int k = 0; k < NH; k++) eh = fmax(eh, cabs(X[6 * k + j] - Xh[6 * k + j]) / sx);
+      double Bff = k0 / (8 * M_PI * rho * g * cg) * sum;
+      double e = Bff / B[7 * j] - 1;
+      printf("  depth %g m (k0 h %.2f), DOF %d: B %.5g, far field %.5g (%+.2f %%); Haskind %.1e\n",
+             hs[c], k0 * hs[c], j + 1, B[7 * j], Bff, 100 * e, eh);
+      /* the mesh's own residual: 1.2 % in deep-water surge at 2 m panels */
+      assert_true(fabs(e) < (isinf(hs[c]) ? 0.015 : 0.01));
+      assert_true(eh < 0.005);
+    }
+    hd_bem_solver_free(s);
+  }
+  hd_mesh_free(m);
+}
+
+static void test_depth_trend(void **st) {
+  (void)st;
+  hd_mesh *m = barge(4.0);
+  const double hs[4] = {INFINITY, 30.0, 15.0, 10.0}, w = 0.5;
+  double a33[4];
+  for (int c = 0; c < 4; c++) {
+    hd_bem_solver *s = make(m, hs[c]);
+    double A[36], B[36];
+    char err[256] = "";
+    assert_int_equal(hd_bem_solver_solve(s, w, 0, NULL, A, B, NULL, NULL, NULL, NULL, err, sizeof err), 0);
+    a33[c] = A[14];
+    printf("  depth %g m: A11 %.5g, A33 %.5g, B11 %.5g, B33 %.5g\n", hs[c], A[0], A[14], B[0], B[14]);
+    hd_bem_solver_free(s);
+  }
+  /* the squeeze under the flat bottom: A33 grows as the gap (26, 11, 6 m)
+   * closes (between deep water and 30 m it may dip: not asserted) */
+  for (int c = 2; c < 4; c++) assert_true(a33[c] > a33[c - 1]);
+  hd_mesh_free(m);
+}
+
+static void test_bad_input(void **st) {
+  (void)st;
+  hd_mesh *m = barge(4.0);
+  hd_bem_def def = hd_bem_default();
+  hd_bem_solver *s = NULL;
+  char err[256] = "";
+  def.depth = -5;
+  assert_int_equal(hd_bem_solver_create(m, &def, &s, err, sizeof err), HD_EINVAL);
+  printf("  %s\n", err);
+  def.depth = NAN;
+  assert_int_equal(hd_bem_solver_create(m, &def, &s, err, sizeof err), HD_EINVAL);
+  def.depth = 3.0; /* the barge's draft is 4 m */
+  assert_int_equal(hd_bem_solver_create(m, &def, &s, err, sizeof err), HD_EINVAL);
+  printf("  %s\n", err);
+  assert_null(s);
+  s = make(m, 20.0);
+  double A[36];
+  assert_int_equal(hd_bem_solver_solve(s, 0.0, 0, NULL, A, NULL, NULL, NULL, NULL, NULL, err, sizeof err), HD_EINVAL);
+  printf("  %s\n", err);
+  assert_int_equal(hd_bem_solver_solve(s, INFINITY, 0, NULL, A, NULL, NULL, NULL, NULL, NULL, err, sizeof err), HD_EINVAL);
+  hd_bem_solver_free(s);
+  hd_mesh_free(m);
+}
+
+int main(void) {
+  const struct CMUnitTest t[] = {
+      cmocka_unit_test(test_deep_limit),
+      cmocka_unit_test(test_energy_haskind),
+      cmocka_unit_test(test_depth_trend),
+      cmocka_unit_test(test_bad_input),
+  };
+  return cmocka_run_group_tests(t, NULL, NULL);
+}
