@@ -116,7 +116,7 @@ static void pv_integral(double K, double h, double k0, double R, double z, doubl
   double km = K > k0 ? K : k0, dec = 2 * h - v[0];
   for (int m = 1; m < 4; m++)
     if (-v[m] < dec) dec = -v[m];
-  double L = km * dec > 36.0 ? 36.0 / dec : 2.0 * km + 36.0 / dec;
+  double L = km * dec > 72.0 ? 36.0 / dec : km + 36.0 / dec; /* poles beyond 2L: e^{-72} */
   double wmax = 2.0 / h;
   if (R > 0 && 2.5 / R < wmax) wmax = 2.5 / R;
   /* Residues: A(k0)/D'(k0) and B(K). */
@@ -134,8 +134,26 @@ static void pv_integral(double K, double h, double k0, double R, double z, doubl
   double eb = exp(K * v[0]), J0b = j0(K * R), J1b = j1(K * R);
   double rb[4] = {2 * K * eb * J0b, -2 * K * eb * K * J1b, 2 * K * K * eb * J0b,
                   2 * K * K * eb * J0b};
-  double la = log(fabs(L - k0) / k0), lb = log(fabs(L - K) / K);
-  for (int c = 0; c < 4; c++) out[c] = ra[c] * la - rb[c] * lb;
+  /* D is even up to e^{-kh}: -k0 is a pole of A/D too, close to [0, L]
+   * when k0 h is small; subtracted as well (integral ln((L + k0)/k0)). */
+  double rn[4] = {0, 0, 0, 0};
+  if (k0 * h < 10.0) {
+    double en = exp(2 * k0 * h), En = 0, Enz = 0, Ent = 0;
+    double Dn = 1.0 - en + 2 * h * (K - k0) * en;
+    for (int m = 0; m < 4; m++) {
+      double e = exp(-k0 * v[m]);
+      En += e;
+      Enz -= sg[m] * k0 * e;
+      Ent -= st[m] * k0 * e;
+    }
+    double cn = (K - k0) / Dn;
+    rn[0] = cn * En * J0a;
+    rn[1] = -cn * En * k0 * J1a; /* -k J1(kR) at k = -k0: -(-k0)(-J1(k0 R)) */
+    rn[2] = cn * Enz * J0a;
+    rn[3] = cn * Ent * J0a;
+  }
+  double la = log(fabs(L - k0) / k0), lb = log(fabs(L - K) / K), ln_ = log((L + k0) / k0);
+  for (int c = 0; c < 4; c++) out[c] = ra[c] * la - rb[c] * lb + rn[c] * ln_;
   /* Breakpoints 0, the poles below L, L. */
   double bp[4];
   int nb = 0;
@@ -165,16 +183,16 @@ static void pv_integral(double K, double h, double k0, double R, double z, doubl
           Ekz += sg[m] * k * e;
           Ekt += st[m] * k * e;
         }
-        double ia = (k + K) / D, ib = 1.0 / (k - k0), ic = 1.0 / (k - K);
+        double ia = (k + K) / D, ib = 1.0 / (k - k0), ic = 1.0 / (k - K), in = 1.0 / (k + k0);
         double B0 = (k + K) * e1;
         /* A/D - ra/(k - k0) - (B - rb)/(k - K) */
-        double s0 = ia * Ek * J0 - ra[0] * ib - (B0 * J0 - rb[0]) * ic;
-        double s1 = -ia * Ek * k * J1 - ra[1] * ib - (-B0 * k * J1 - rb[1]) * ic;
-        double s2 = ia * Ekz * J0 - ra[2] * ib - (B0 * k * J0 - rb[2]) * ic;
+        double s0 = ia * Ek * J0 - ra[0] * ib - rn[0] * in - (B0 * J0 - rb[0]) * ic;
+        double s1 = -ia * Ek * k * J1 - ra[1] * ib - rn[1] * in - (-B0 * k * J1 - rb[1]) * ic;
+        double s2 = ia * Ekz * J0 - ra[2] * ib - rn[2] * in - (B0 * k * J0 - rb[2]) * ic;
         out[0] += wq * s0;
         out[1] += wq * s1;
         out[2] += wq * s2;
-        out[3] += wq * (ia * Ekt * J0 - ra[3] * ib - (B0 * k * J0 - rb[3]) * ic);
+        out[3] += wq * (ia * Ekt * J0 - ra[3] * ib - rn[3] * in - (B0 * k * J0 - rb[3]) * ic);
       }
     }
   }

@@ -67,6 +67,23 @@ static double complex full(double K, double h, const double x[3], const double x
   return g + 1.0 / r + 1.0 / r1;
 }
 
+/* 4th-order central difference of Gw in x[d] (d < 3) or in xi[2] (d = 3),
+ * step 1e-3 m: the quadrature's node set changes with the depths, a ~1e-10
+ * step in the value that a tiny difference step would magnify. */
+static double complex cdiff(double K, double h, const double x[3], const double xi[3], int d) {
+  const double e = 1e-3, c[4] = {1.0 / 12, -8.0 / 12, 8.0 / 12, -1.0 / 12}, o[4] = {-2, -1, 1, 2};
+  double complex s = 0;
+  for (int k = 0; k < 4; k++) {
+    double a[3] = {x[0], x[1], x[2]}, b[3] = {xi[0], xi[1], xi[2]};
+    if (d < 3) a[d] += o[k] * e;
+    else b[2] += o[k] * e;
+    double complex g;
+    hd_bem_green_wave_depth(K, h, a, b, &g, NULL);
+    s += c[k] * g;
+  }
+  return s / e;
+}
+
 static void test_boundary_conditions(void **st) {
   (void)st;
   const double h = 10.0, Ks[4] = {0.02, 0.1, 0.5, 2.0};
@@ -105,23 +122,14 @@ static void test_boundary_conditions(void **st) {
         double complex gw, gr[3];
         hd_bem_green_wave_depth(K, h, xm, xi, &gw, gr);
         for (int d = 0; d < 3; d++) {
-          double xp[3] = {xm[0], xm[1], xm[2]}, xq[3] = {xm[0], xm[1], xm[2]};
-          xp[d] += 1e-5;
-          xq[d] -= 1e-5;
-          double complex gp, gq;
-          hd_bem_green_wave_depth(K, h, xp, xi, &gp, NULL);
-          hd_bem_green_wave_depth(K, h, xq, xi, &gq, NULL);
-          double complex fd = (gp - gq) / 2e-5;
+          double complex fd = cdiff(K, h, xm, xi, d);
           double eg = cabs(fd - gr[d]) / (cabs(gr[0]) + cabs(gr[1]) + cabs(gr[2]) + K * K);
           if (eg > wgr) wgr = eg;
         }
         /* dGw/dzeta (the source point's depth) */
-        double complex gw2, gr2[3], gt, gp, gq;
+        double complex gw2, gr2[3], gt;
         hd_bem_green_wave_depth_ex(K, h, xm, xi, &gw2, gr2, &gt, 1);
-        double xp[3] = {xi[0], xi[1], xi[2] + 1e-5}, xq[3] = {xi[0], xi[1], xi[2] - 1e-5};
-        hd_bem_green_wave_depth(K, h, xm, xp, &gp, NULL);
-        hd_bem_green_wave_depth(K, h, xm, xq, &gq, NULL);
-        double eg = cabs((gp - gq) / 2e-5 - gt) / (cabs(gr[0]) + cabs(gr[1]) + cabs(gr[2]) + K * K);
+        double eg = cabs(cdiff(K, h, xm, xi, 3) - gt) / (cabs(gr[0]) + cabs(gr[1]) + cabs(gr[2]) + K * K);
         if (eg > wgr) wgr = eg;
         if (cabs(gw2 - gw) > 1e-6 * cabs(gw)) wgr = 1; /* the fast deep part, to 1e-6 */
       }
