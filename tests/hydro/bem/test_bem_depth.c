@@ -33,6 +33,11 @@
 #include <hydrode/hd_error.h>
 #include <hydrode/hd_mesh.h>
 
+#include <string.h>
+#include <sys/stat.h>
+
+#include "test_cli_util.h"
+
 static hd_mesh *barge(double ps) {
   hd_barge_def d;
   assert_int_equal(hd_barge_preset("iti", &d), 0);
@@ -180,12 +185,64 @@ static void test_bad_input(void **st) {
   hd_mesh_free(m);
 }
 
+/* hydrode bem --depth: the .1 file has the solver's A33, B33 (digits 7) and
+ * no A(0), A(inf) lines; a negative depth is an input error. */
+static void test_cli(void **st) {
+  (void)st;
+  char dir[4096], args[8192], path[4200];
+  snprintf(dir, sizeof dir, "%s/test_bem_depth_cli", HD_BUILD_DIR);
+  mkdir(dir, 0777);
+  snprintf(args, sizeof args,
+           "bem barge:iti --panel-size 4 --no-lid --periods 9 --depth 15 --threads 1 -q -o '%s/d15'",
+           dir);
+  cli_result r = run_cli(dir, args);
+  if (r.code) printf("  %s\n", r.err);
+  assert_int_equal(r.code, 0);
+  result_free(&r);
+  snprintf(path, sizeof path, "%s/d15.1", dir);
+  char *txt = slurp(path);
+  hd_mesh *m = barge(4.0);
+  hd_bem_def def = hd_bem_default();
+  def.depth = 15.0;
+  hd_bem_solver *s = NULL;
+  char err[256] = "";
+  assert_int_equal(hd_bem_solver_create(m, &def, &s, err, sizeof err), 0);
+  double A[36], B[36], w = 2 * M_PI / 9;
+  assert_int_equal(hd_bem_solver_solve(s, w, 0, NULL, A, B, NULL, NULL, NULL, NULL, err, sizeof err), 0);
+  int n = 0, found = 0;
+  for (char *line = strtok(txt, "\n"); line; line = strtok(NULL, "\n")) {
+    double per, a, b;
+    int i, j;
+    int k = sscanf(line, "%lf %d %d %lf %lf", &per, &i, &j, &a, &b);
+    assert_true(k >= 4);
+    assert_true(per > 0); /* no -1 (w = 0) or 0 (infinity) lines */
+    n++;
+    if (i == 3 && j == 3) {
+      found = 1;
+      printf("  CLI A33 %.7g B33 %.7g, solver %.7g %.7g\n", a * 1025, b * 1025 * w, A[14], B[14]);
+      assert_true(fabs(a * 1025 / A[14] - 1) < 1e-6);
+      assert_true(fabs(b * 1025 * w / B[14] - 1) < 1e-6);
+    }
+  }
+  assert_true(found && n > 0);
+  free(txt);
+  hd_bem_solver_free(s);
+  hd_mesh_free(m);
+  snprintf(args, sizeof args, "bem barge:iti --panel-size 4 --periods 9 --depth -3 -q -o '%s/bad'", dir);
+  r = run_cli(dir, args);
+  printf("  --depth -3: exit %d, %s", r.code, r.err);
+  assert_true(r.code != 0);
+  assert_non_null(strstr(r.err, "depth"));
+  result_free(&r);
+}
+
 int main(void) {
   const struct CMUnitTest t[] = {
       cmocka_unit_test(test_deep_limit),
       cmocka_unit_test(test_energy_haskind),
       cmocka_unit_test(test_depth_trend),
       cmocka_unit_test(test_bad_input),
+      cmocka_unit_test(test_cli),
   };
   return cmocka_run_group_tests(t, NULL, NULL);
 }
