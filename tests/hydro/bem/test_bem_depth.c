@@ -16,6 +16,9 @@
  *  - physics: heave added mass of the flat barge grows as the gap under it
  *    narrows (h = 30, 15, 10 m at 4 m draft), and the deeper the water the
  *    closer to the deep value;
+ *  - a published value: the heave A33, B33 of a stepped cylinder in depth
+ *    1.001 m by the matched eigenfunction expansion (OpenFLASH), within 3 %
+ *    at 576 panels (2.1 %, -1.4 %; the error halves per factor 3 in panels);
  *  - bad input: a negative depth, a hull reaching the seabed, omega = 0 or
  *    infinity in finite depth. */
 #include <setjmp.h>
@@ -185,6 +188,81 @@ static void test_bad_input(void **st) {
   hd_mesh_free(m);
 }
 
+/* A quadrilateral into the soup, ordered so its normal points along out. */
+static void soup_quad(double *xyz, int *nv, int *np, double p[4][3], const double out[3]) {
+  double a[3], b[3];
+  for (int c = 0; c < 3; c++) {
+    a[c] = p[2][c] - p[0][c];
+    b[c] = p[3][c] - p[1][c];
+  }
+  double n[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  int flip = n[0] * out[0] + n[1] * out[1] + n[2] * out[2] < 0;
+  for (int k = 0; k < 4; k++)
+    for (int c = 0; c < 3; c++) xyz[12 * *np + 3 * k + c] = p[flip ? 3 - k : k][c];
+  nv[(*np)++] = 4;
+}
+
+/* The surface of revolution of the segment (r0, z0)-(r1, z1): nt x n quads,
+ * normals radial (radial) or down. */
+static void soup_ring(double *xyz, int *nv, int *np, int nt, double r0, double z0, double r1,
+                      double z1, int n, int radial) {
+  for (int i = 0; i < nt; i++)
+    for (int j = 0; j < n; j++) {
+      double t0 = 2 * M_PI * i / nt, t1 = 2 * M_PI * (i + 1) / nt;
+      double ra = r0 + (r1 - r0) * j / n, rb = r0 + (r1 - r0) * (j + 1) / n;
+      double za = z0 + (z1 - z0) * j / n, zb = z0 + (z1 - z0) * (j + 1) / n;
+      double p[4][3] = {{ra * cos(t0), ra * sin(t0), za}, {ra * cos(t1), ra * sin(t1), za},
+                        {rb * cos(t1), rb * sin(t1), zb}, {rb * cos(t0), rb * sin(t0), zb}};
+      double tm = 0.5 * (t0 + t1);
+      double out[3] = {radial ? cos(tm) : 0, radial ? sin(tm) : 0, radial ? 0 : -1};
+      soup_quad(xyz, nv, np, p, out);
+    }
+}
+
+/* A published finite-depth value: the stepped cylinder of the OpenFLASH
+ * project's comparison of its matched eigenfunction expansion (MEEM, 100
+ * coefficients per region) with Capytaine (github.com/symbiotic-engineering/
+ * OpenFLASH, "config0"): radius 1 m to draft 0.25 m with radius 0.5 m to
+ * draft 0.5 m, depth h = 1.001 m, k0 = 1 1/m, rho 1023, g 9.81, heave:
+ * MEEM A33 = 1600.79 kg, B33 = 3222.35 kg/s (Capytaine, 6750 panels:
+ * 1586.35, 3188.92). 576 panels here; measured once with 1728 panels
+ * (not a test, 12 s): 1615.89, 3201.78 (+0.94 %, -0.64 %), and the
+ * extrapolation to zero panel size (second order) 1606.7, 3213.7 (+0.37 %,
+ * -0.27 %). */
+static void test_stepped_cylinder(void **st) {
+  (void)st;
+  int nt = 48, np = 0;
+  double *xyz = calloc(12 * 600, sizeof *xyz);
+  int *nv = calloc(600, sizeof *nv);
+  assert_non_null(xyz);
+  assert_non_null(nv);
+  soup_ring(xyz, nv, &np, nt, 1.0, 0.0, 1.0, -0.25, 2, 1);
+  soup_ring(xyz, nv, &np, nt, 1.0, -0.25, 0.5, -0.25, 4, 0);
+  soup_ring(xyz, nv, &np, nt, 0.5, -0.25, 0.5, -0.5, 2, 1);
+  soup_ring(xyz, nv, &np, nt, 0.5, -0.5, 0.0, -0.5, 4, 0);
+  char err[256] = "";
+  hd_mesh *m = hd_mesh_from_panels(np, xyz, nv, 1e-9, 0, err, sizeof err);
+  if (!m) printf("  %s\n", err);
+  assert_non_null(m);
+  free(xyz);
+  free(nv);
+  hd_bem_def def = hd_bem_default();
+  def.rho = 1023;
+  def.g = 9.81;
+  def.depth = 1.001;
+  hd_bem_solver *s = NULL;
+  assert_int_equal(hd_bem_solver_create(m, &def, &s, err, sizeof err), 0);
+  double w = sqrt(9.81 * 1.0 * tanh(1.0 * 1.001)), A[36], B[36];
+  assert_int_equal(hd_bem_solver_solve(s, w, 0, NULL, A, B, NULL, NULL, NULL, NULL, err, sizeof err), 0);
+  double ea = A[14] / 1600.79 - 1, eb = B[14] / 3222.35 - 1;
+  printf("  stepped cylinder, %d panels, k0 h = 1.001: A33 %.2f (MEEM 1600.79, %+.2f %%), B33 %.2f "
+         "(3222.35, %+.2f %%)\n", np, A[14], 100 * ea, B[14], 100 * eb);
+  /* 576 panels: about 2 % (the error halves per factor 3 in panels, above) */
+  assert_true(fabs(ea) < 0.03 && fabs(eb) < 0.03);
+  hd_bem_solver_free(s);
+  hd_mesh_free(m);
+}
+
 /* hydrode bem --depth: the .1 file has the solver's A33, B33 (digits 7) and
  * no A(0), A(inf) lines; a negative depth is an input error. */
 static void test_cli(void **st) {
@@ -243,6 +321,7 @@ int main(void) {
       cmocka_unit_test(test_depth_trend),
       cmocka_unit_test(test_bad_input),
       cmocka_unit_test(test_cli),
+      cmocka_unit_test(test_stepped_cylinder),
   };
   return cmocka_run_group_tests(t, NULL, NULL);
 }
