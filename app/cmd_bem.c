@@ -30,6 +30,7 @@ static void usage(FILE *f) {
           "                   [--headings LIST]\n"
           "                   [--rho RHO] [--g G] [--ref X,Y,Z] [--panel-size H] [--body NAME]\n"
           "                   [--threads N] [--no-lid] [--no-symmetry] [--digits N] [--h5] [-q]\n"
+          "                   [--depth H]\n"
           "\n"
           "Radiation (A, B, A(0), A(inf)), hydrostatics and, with --headings, excitation of\n"
           "the hull in MESH (.gdf, .stl or barge:PRESET with PRESET box, owc4 or iti) or in\n"
@@ -50,7 +51,9 @@ static void usage(FILE *f) {
           "  --no-symmetry  solve the full system even when the hull is symmetric\n"
           "  --digits     significant digits written (default 7, as WAMIT's own files)\n"
           "  --h5         also write ROOT.h5 (WEC-Sim BEMIO)\n"
-          "  -q           no progress bar\n");
+          "  -q           no progress bar\n"
+          "  --depth      water depth in m (default inf: deep water); finite depth writes no\n"
+          "               A(0), A(inf) (not available there)\n");
 }
 
 /* START:STEP:END (END included to within STEP/1000) or a,b,c; -1 on bad text. */
@@ -126,7 +129,8 @@ static void *worker(void *arg) {
     char err[1024] = "";
     double Bx[36];
     int rc;
-    if (k == 0) rc = hd_bem_solver_solve(p->s, 0.0, 0, NULL, p->A0, Bx, NULL, NULL, NULL, NULL, err, sizeof err);
+    if (k < 2 && !p->A0) rc = 0; /* finite depth: no limits */
+    else if (k == 0) rc = hd_bem_solver_solve(p->s, 0.0, 0, NULL, p->A0, Bx, NULL, NULL, NULL, NULL, err, sizeof err);
     else if (k == 1)
       rc = hd_bem_solver_solve(p->s, INFINITY, 0, NULL, p->Ainf, Bx, NULL, NULL, NULL, NULL, err, sizeof err);
     else {
@@ -253,7 +257,7 @@ int app_cmd_bem(int argc, char **argv) {
                 !strcmp(a, "--headings") ||
                 !strcmp(a, "--rho") || !strcmp(a, "--g") || !strcmp(a, "--ref") ||
                 !strcmp(a, "--panel-size") || !strcmp(a, "--threads") || !strcmp(a, "--digits") ||
-                !strcmp(a, "--body");
+                !strcmp(a, "--body") || !strcmp(a, "--depth");
     if (takes && !v) {
       fprintf(stderr, "hydrode: bem: %s needs a value\n", a);
       return APP_EXIT_INPUT;
@@ -267,6 +271,7 @@ int app_cmd_bem(int argc, char **argv) {
     else if (!strcmp(a, "--rho")) rho = strtod(v, &e);
     else if (!strcmp(a, "--g")) g = strtod(v, &e);
     else if (!strcmp(a, "--panel-size")) h = strtod(v, &e);
+    else if (!strcmp(a, "--depth")) def.depth = strtod(v, &e);
     else if (!strcmp(a, "--threads") || !strcmp(a, "--digits")) {
       long n = strtol(v, &e, 10);
       if (!*e && (n < 1 || n > (a[2] == 't' ? 256 : 17))) {
@@ -363,7 +368,8 @@ int app_cmd_bem(int argc, char **argv) {
   double t_setup = now() - t0;
   hd_bem_info info;
   hd_bem_solver_info(solver, nh, &info);
-  if (threads > nw + 2) threads = nw + 2;
+  int deep = !(def.depth > 0 && isfinite(def.depth)), nlim = deep ? 2 : 0; /* A(0), A(inf) */
+  if (threads > nw + nlim) threads = nw + nlim;
   single_threaded_blas();
   double est = hd_bem_solver_estimate(solver, nh);
   double mem = (double)info.bytes_shared + (double)threads * info.bytes_per_solve;
@@ -373,10 +379,11 @@ int app_cmd_bem(int argc, char **argv) {
          info.symmetry ? "" : "none", info.symmetry & HD_BEM_SYM_X ? "x = 0 " : "",
          info.symmetry & HD_BEM_SYM_Y ? "y = 0" : "", info.nsystem, info.nsystem > 1 ? "s" : "",
          info.nunknown);
-  printf("  %d periods + the zero and infinite frequency, %d heading%s, %d thread%s; estimate "
+  printf("  %d periods%s, %d heading%s, %d thread%s; estimate "
          "%.0f s and %.0f MB of solver arrays (set-up took %.1f s)\n",
-         nw, nh, nh == 1 ? "" : "s", threads, threads > 1 ? "s" : "",
-         est * (nw + 2) / threads, mem / 1048576.0, t_setup);
+         nw, deep ? " + the zero and infinite frequency" : " (finite depth: no zero or infinite frequency)",
+         nh, nh == 1 ? "" : "s", threads, threads > 1 ? "s" : "",
+         est * (nw + nlim) / threads, mem / 1048576.0, t_setup);
   fflush(stdout);
   w = malloc(sizeof *w * nw);
   A = malloc(sizeof *A * 36 * nw);
@@ -391,7 +398,8 @@ int app_cmd_bem(int argc, char **argv) {
   }
   for (int k = 0; k < nh; k++) head[k] *= M_PI / 180;
   for (int k = 0; k < nw; k++) w[k] = per[k];
-  pool p = {solver, nw, nh, w, head, A, B, A0, Ainf, X, Xfk, PTHREAD_MUTEX_INITIALIZER, 0, 0, 0, 0, ""};
+  pool p = {solver, nw, nh, w, head, A, B, deep ? A0 : NULL, deep ? Ainf : NULL, X, Xfk,
+            PTHREAD_MUTEX_INITIALIZER, 0, 0, 0, 0, ""};
   pthread_t *tid = malloc(sizeof *tid * threads);
   int started = 0;
   double t1 = now();
@@ -402,7 +410,7 @@ int app_cmd_bem(int argc, char **argv) {
     pthread_mutex_lock(&p.lock);
     int d = p.done, f = p.failed;
     pthread_mutex_unlock(&p.lock);
-    if (tty) bar(d, nw + 2, t1, est * (nw + 2) / threads);
+    if (tty) bar(d, nw + 2, t1, est * (nw + nlim) / threads);
     if (d >= nw + 2 || (f && started == 0)) break;
     if (f) break;
     struct timespec ts = {0, 100000000};
@@ -419,7 +427,8 @@ int app_cmd_bem(int argc, char **argv) {
   hd_mesh_hydrostatics hs;
   const double zero[3] = {0, 0, 0};
   hd_mesh_hydrostatics_compute(hull, def.rho, def.g, def.ref, 0.0, zero, &hs);
-  hd_bem_table t = {def.rho, def.g, nw, w, A, B, A0, Ainf, nh, head, X, hs.C, digits, Xfk};
+  hd_bem_table t = {def.rho, def.g, nw, w, A, B, deep ? A0 : NULL, deep ? Ainf : NULL, nh, head, X,
+                    hs.C, digits, Xfk};
   if (hd_bem_write_wamit(root, &t, err, sizeof err)) {
     app_report(root, err);
     rc = APP_EXIT_INPUT;
@@ -433,7 +442,7 @@ int app_cmd_bem(int argc, char **argv) {
     goto done;
   }
   printf("wrote %s.1%s, .hst%s in %.1f s (%.2f s per frequency per thread)\n", root,
-         nh ? ", .3, .3fk, .3sc" : "", h5 ? ", .h5" : "", now() - t0, (now() - t1) * threads / (nw + 2));
+         nh ? ", .3, .3fk, .3sc" : "", h5 ? ", .h5" : "", now() - t0, (now() - t1) * threads / (nw + nlim));
 done:
   hd_bem_solver_free(solver);
   hd_mesh_free(hull);
