@@ -1,7 +1,8 @@
-/* `hydrode bem MESH-or-SCENE --periods LIST [--headings LIST] -o ROOT`: the
+/* `hydrode bem MESH-or-SCENE [MORE ...] --periods LIST [--headings LIST] -o ROOT`: the
  * panel BEM solver over a list of wave periods, frequencies spread over
  * threads, written as WAMIT ROOT.1 / ROOT.3 / ROOT.hst (and ROOT.h5 with
- * --h5) (docs/cli.md, docs/theory/bem.md). */
+ * --h5) (docs/cli.md, docs/theory/bem.md). Several meshes are several bodies
+ * (modes 1 .. 6N). */
 #define _GNU_SOURCE
 
 #include <hydrode/hd_bem.h>
@@ -26,7 +27,8 @@
 
 static void usage(FILE *f) {
   fprintf(f,
-          "usage: hydrode bem MESH-or-SCENE (--periods LIST | --frequencies LIST) -o ROOT\n"
+          "usage: hydrode bem MESH-or-SCENE [MESH-or-SCENE ...] (--periods LIST | --frequencies LIST)\n"
+          "                   -o ROOT\n"
           "                   [--headings LIST]\n"
           "                   [--rho RHO] [--g G] [--ref X,Y,Z] [--panel-size H] [--body NAME]\n"
           "                   [--threads N] [--no-lid] [--no-symmetry] [--digits N] [--h5] [-q]\n"
@@ -35,12 +37,13 @@ static void usage(FILE *f) {
           "the hull in MESH (.gdf, .stl or barge:PRESET with PRESET box, owc4 or iti) or in\n"
           "a SCENE's hydro.mesh block, in deep water; writes ROOT.1, ROOT.3 and ROOT.hst\n"
           "(WAMIT format, ULEN 1) that hydro-info and scenes read, and ROOT.h5 (BEMIO).\n"
+          "Several meshes are several bodies solved together (modes 1 .. 6N, in order).\n"
           "  --periods    wave periods in s: START:STEP:END or a comma list\n"
           "  --frequencies  or radian frequencies in rad/s, same forms\n"
           "  --headings   wave headings in degrees (direction travelled to), same forms\n"
           "  --rho, --g   water density and gravity (a scene's own, else 1025 and 9.81)\n"
           "  --ref        point the moments are about (m; a scene's hydro reference_point,\n"
-          "               else 0,0,0)\n"
+          "               else 0,0,0); with several bodies once for all or once per body\n"
           "  --panel-size panel size of a barge:PRESET mesh (m, default 1)\n"
           "  --body       the scene body whose mesh is solved (default: the first with one)\n"
           "  --threads    frequencies solved at once (default: the processors online)\n"
@@ -105,7 +108,7 @@ static double now(void) {
  * count or the order the jobs finish in. */
 typedef struct pool {
   const hd_bem_solver *s;
-  int nw, nh;
+  int nw, nh, n6;
   const double *w, *head;
   double *A, *B, *A0, *Ainf;
   double complex *X;
@@ -123,15 +126,15 @@ static void *worker(void *arg) {
     pthread_mutex_unlock(&p->lock);
     if (k >= p->nw + 2) return NULL;
     char err[1024] = "";
-    double Bx[36];
+    size_t nn = (size_t)p->n6 * p->n6;
     int rc;
-    if (k == 0) rc = hd_bem_solver_solve(p->s, 0.0, 0, NULL, p->A0, Bx, NULL, NULL, NULL, NULL, err, sizeof err);
+    if (k == 0) rc = hd_bem_solver_solve_bodies(p->s, 0.0, 0, NULL, p->A0, NULL, NULL, NULL, NULL, NULL, err, sizeof err);
     else if (k == 1)
-      rc = hd_bem_solver_solve(p->s, INFINITY, 0, NULL, p->Ainf, Bx, NULL, NULL, NULL, NULL, err, sizeof err);
+      rc = hd_bem_solver_solve_bodies(p->s, INFINITY, 0, NULL, p->Ainf, NULL, NULL, NULL, NULL, NULL, err, sizeof err);
     else {
       int j = k - 2;
-      rc = hd_bem_solver_solve(p->s, p->w[j], p->nh, p->head, p->A + 36 * j, p->B + 36 * j,
-                        p->nh ? p->X + 6 * (size_t)p->nh * j : NULL, NULL, NULL, NULL, err, sizeof err);
+      rc = hd_bem_solver_solve_bodies(p->s, p->w[j], p->nh, p->head, p->A + nn * j, p->B + nn * j,
+                        p->nh ? p->X + (size_t)p->n6 * p->nh * j : NULL, NULL, NULL, NULL, err, sizeof err);
     }
     pthread_mutex_lock(&p->lock);
     p->done++;
@@ -231,10 +234,13 @@ static int load_mesh(const char *path, double h, const char *body, hd_mesh **hul
   return rc;
 }
 
+#define MAX_BODIES 16
+
 int app_cmd_bem(int argc, char **argv) {
-  const char *path = NULL, *root = NULL, *plist = NULL, *flist = NULL, *hlist = NULL, *body = NULL;
+  const char *paths[MAX_BODIES] = {NULL}, *path = NULL, *root = NULL, *plist = NULL, *flist = NULL, *hlist = NULL, *body = NULL;
   hd_bem_def def = hd_bem_default();
-  double h = 1.0, rho = NAN, g = NAN, ref[3] = {NAN, NAN, NAN};
+  double h = 1.0, rho = NAN, g = NAN, ref[3] = {NAN, NAN, NAN}, refs[MAX_BODIES][3];
+  int npath = 0, nref = 0;
   int threads = (int)sysconf(_SC_NPROCESSORS_ONLN), digits = 7, h5 = 0, quiet = 0;
   if (threads < 1) threads = 1;
   for (int i = 1; i < argc; i++) {
@@ -279,15 +285,22 @@ int app_cmd_bem(int argc, char **argv) {
         fprintf(stderr, "hydrode: bem: --ref: '%s' is not X,Y,Z\n", v);
         return APP_EXIT_INPUT;
       }
+      if (nref == MAX_BODIES) {
+        fprintf(stderr, "hydrode: bem: --ref: more than %d given\n", MAX_BODIES);
+        return APP_EXIT_INPUT;
+      }
+      for (int c = 0; c < 3; c++) refs[nref][c] = ref[c];
+      nref++;
     } else if (a[0] == '-') {
       fprintf(stderr, "hydrode: bem: unknown option '%s'\n", a);
       usage(stderr);
       return APP_EXIT_INPUT;
-    } else if (!path) {
-      path = a;
+    } else if (npath < MAX_BODIES) {
+      paths[npath++] = a;
+      path = paths[0];
       continue;
     } else {
-      fprintf(stderr, "hydrode: bem: unexpected argument '%s'\n", a);
+      fprintf(stderr, "hydrode: bem: unexpected argument '%s' (at most %d bodies)\n", a, MAX_BODIES);
       return APP_EXIT_INPUT;
     }
     if (e && *e) {
@@ -295,6 +308,11 @@ int app_cmd_bem(int argc, char **argv) {
       return APP_EXIT_INPUT;
     }
     i++;
+  }
+  if (nref > 1 && nref != npath) {
+    fprintf(stderr, "hydrode: bem: --ref: given %d times for %d bodies (once for all, or once per "
+                    "body)\n", nref, npath);
+    return APP_EXIT_INPUT;
   }
   if (!path || !root || !plist == !flist) {
     fprintf(stderr, "hydrode: bem: MESH, -o and one of --periods and --frequencies are required\n");
@@ -332,28 +350,41 @@ int app_cmd_bem(int argc, char **argv) {
     return APP_EXIT_INPUT;
   }
   char err[1024] = "";
-  hd_mesh *hull = NULL, *lid = NULL, *both = NULL;
+  hd_mesh *hull[MAX_BODIES] = {NULL}, *lid[MAX_BODIES] = {NULL}, *both[MAX_BODIES] = {NULL};
+  const hd_mesh *solve_mesh[MAX_BODIES];
   hd_bem_solver *solver = NULL;
-  double *w = NULL, *A = NULL, *B = NULL;
+  double *w = NULL, *A = NULL, *B = NULL, *A0 = NULL, *Ainf = NULL, *C = NULL;
   double complex *X = NULL;
-  int rc = APP_EXIT_OK, scene = 0;
-  double srho = 1025, sg = 9.81, sref[3] = {0, 0, 0};
-  if (load_mesh(path, h, body, &hull, &lid, &srho, &sg, sref, &scene, err, sizeof err)) {
-    app_report(path, err);
-    rc = APP_EXIT_INPUT;
-    goto done;
+  int rc = APP_EXIT_OK, scene = 0, nb = npath, n6 = 6 * npath, anylid = 0;
+  size_t nn = (size_t)n6 * n6;
+  double srho = 1025, sg = 9.81, sref[MAX_BODIES][3] = {{0, 0, 0}}, bref[MAX_BODIES][3];
+  for (int b = 0; b < nb; b++) {
+    double brho = 1025, bg = 9.81;
+    if (load_mesh(paths[b], h, body, &hull[b], &lid[b], &brho, &bg, sref[b], &scene, err, sizeof err)) {
+      app_report(paths[b], err);
+      rc = APP_EXIT_INPUT;
+      goto done;
+    }
+    if (b == 0 || scene) srho = brho, sg = bg;
+    anylid |= lid[b] != NULL;
   }
   def.rho = isnan(rho) ? srho : rho;
   def.g = isnan(g) ? sg : g;
-  for (int c = 0; c < 3; c++) def.ref[c] = isnan(ref[0]) ? sref[c] : ref[c];
+  for (int b = 0; b < nb; b++)
+    for (int c = 0; c < 3; c++) bref[b][c] = nref == 0 ? sref[b][c] : refs[nref > 1 ? b : 0][c];
+  for (int c = 0; c < 3; c++) def.ref[c] = bref[0][c];
   /* The lid joins the hull in the solver's copy only; hydrostatics use the hull. */
-  if (lid && def.lid && !(both = hd_mesh_merge(hull, lid))) {
-    app_report(path, "out of memory");
-    rc = APP_EXIT_NUMERIC;
-    goto done;
+  for (int b = 0; b < nb; b++) {
+    if (lid[b] && def.lid && !(both[b] = hd_mesh_merge(hull[b], lid[b]))) {
+      app_report(paths[b], "out of memory");
+      rc = APP_EXIT_NUMERIC;
+      goto done;
+    }
+    solve_mesh[b] = both[b] ? both[b] : hull[b];
   }
   double t0 = now();
-  if ((rc = hd_bem_solver_create(both ? both : hull, &def, &solver, err, sizeof err))) {
+  if ((rc = hd_bem_solver_create_bodies(solve_mesh, nb, &def, (const double(*)[3])bref, &solver,
+                                        err, sizeof err))) {
     app_report(path, err);
     rc = rc == HD_ENOMEM ? APP_EXIT_NUMERIC : APP_EXIT_INPUT;
     goto done;
@@ -365,9 +396,11 @@ int app_cmd_bem(int argc, char **argv) {
   single_threaded_blas();
   double est = hd_bem_solver_estimate(solver, nh);
   double mem = (double)info.bytes_shared + (double)threads * info.bytes_per_solve;
-  printf("hydrode bem: %s: %d wetted panels, %d lid panels%s, symmetry %s%s%s: %d system%s of %d "
+  char what[64] = "";
+  if (nb > 1) snprintf(what, sizeof what, " (%d bodies)", nb);
+  printf("hydrode bem: %s%s: %d wetted panels, %d lid panels%s, symmetry %s%s%s: %d system%s of %d "
          "unknowns\n",
-         path, info.npanel, info.nlid, lid && !def.lid ? " (lid off)" : "",
+         path, what, info.npanel, info.nlid, anylid && !def.lid ? " (lid off)" : "",
          info.symmetry ? "" : "none", info.symmetry & HD_BEM_SYM_X ? "x = 0 " : "",
          info.symmetry & HD_BEM_SYM_Y ? "y = 0" : "", info.nsystem, info.nsystem > 1 ? "s" : "",
          info.nunknown);
@@ -377,18 +410,20 @@ int app_cmd_bem(int argc, char **argv) {
          est * (nw + 2) / threads, mem / 1048576.0, t_setup);
   fflush(stdout);
   w = malloc(sizeof *w * nw);
-  A = malloc(sizeof *A * 36 * nw);
-  B = malloc(sizeof *B * 36 * nw);
-  X = nh ? malloc(sizeof *X * 6 * (size_t)nh * nw) : NULL;
-  double A0[36], Ainf[36];
-  if (!w || !A || !B || (nh && !X)) {
+  A = malloc(sizeof *A * nn * nw);
+  B = malloc(sizeof *B * nn * nw);
+  A0 = malloc(sizeof *A0 * nn);
+  Ainf = malloc(sizeof *Ainf * nn);
+  C = calloc(nn, sizeof *C);
+  X = nh ? malloc(sizeof *X * n6 * (size_t)nh * nw) : NULL;
+  if (!w || !A || !B || !A0 || !Ainf || !C || (nh && !X)) {
     app_report(path, "out of memory");
     rc = APP_EXIT_NUMERIC;
     goto done;
   }
   for (int k = 0; k < nh; k++) head[k] *= M_PI / 180;
   for (int k = 0; k < nw; k++) w[k] = per[k];
-  pool p = {solver, nw, nh, w, head, A, B, A0, Ainf, X, PTHREAD_MUTEX_INITIALIZER, 0, 0, 0, 0, ""};
+  pool p = {solver, nw, nh, n6, w, head, A, B, A0, Ainf, X, PTHREAD_MUTEX_INITIALIZER, 0, 0, 0, 0, ""};
   pthread_t *tid = malloc(sizeof *tid * threads);
   int started = 0;
   double t1 = now();
@@ -413,10 +448,16 @@ int app_cmd_bem(int argc, char **argv) {
     rc = p.err_rc == HD_ENUMERIC ? APP_EXIT_NUMERIC : APP_EXIT_INPUT;
     goto done;
   }
-  hd_mesh_hydrostatics hs;
+  /* Each body's buoyancy restoring about its own reference point, on the
+   * diagonal block (bodies are not coupled hydrostatically). */
   const double zero[3] = {0, 0, 0};
-  hd_mesh_hydrostatics_compute(hull, def.rho, def.g, def.ref, 0.0, zero, &hs);
-  hd_bem_table t = {def.rho, def.g, nw, w, A, B, A0, Ainf, nh, head, X, hs.C, digits};
+  for (int b = 0; b < nb; b++) {
+    hd_mesh_hydrostatics hs;
+    hd_mesh_hydrostatics_compute(hull[b], def.rho, def.g, bref[b], 0.0, zero, &hs);
+    for (int i = 0; i < 6; i++)
+      for (int j = 0; j < 6; j++) C[(size_t)n6 * (6 * b + i) + 6 * b + j] = hs.C[6 * i + j];
+  }
+  hd_bem_table t = {def.rho, def.g, nw, w, A, B, A0, Ainf, nh, head, X, C, digits, nb};
   if (hd_bem_write_wamit(root, &t, err, sizeof err)) {
     app_report(root, err);
     rc = APP_EXIT_INPUT;
@@ -433,14 +474,19 @@ int app_cmd_bem(int argc, char **argv) {
          nh ? ", .3" : "", h5 ? ", .h5" : "", now() - t0, (now() - t1) * threads / (nw + 2));
 done:
   hd_bem_solver_free(solver);
-  hd_mesh_free(hull);
-  hd_mesh_free(lid);
-  hd_mesh_free(both);
+  for (int b = 0; b < nb; b++) {
+    hd_mesh_free(hull[b]);
+    hd_mesh_free(lid[b]);
+    hd_mesh_free(both[b]);
+  }
   free(per);
   free(head);
   free(w);
   free(A);
   free(B);
+  free(A0);
+  free(Ainf);
+  free(C);
   free(X);
   (void)scene;
   return rc;

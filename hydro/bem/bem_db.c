@@ -17,8 +17,9 @@ int hd_bem_write_bemio(const char *path, const hd_bem_table *t, char *err, size_
     if (err && errlen) snprintf(err, errlen, "hd_bem_write_bemio: bad table");
     return HD_EINVAL;
   }
-  int nh = t->nhead;
-  hd_hydro_db *db = hd_hydro_db_alloc(1, t->nw, t->A0 != NULL, t->Ainf != NULL, nh ? t->nw : 0, nh,
+  int nh = t->nhead, nb = t->nbody > 1 ? t->nbody : 1;
+  size_t nn = 36 * (size_t)nb * nb;
+  hd_hydro_db *db = hd_hydro_db_alloc(nb, t->nw, t->A0 != NULL, t->Ainf != NULL, nh ? t->nw : 0, nh,
                                       t->C != NULL);
   if (!db) {
     if (err && errlen) snprintf(err, errlen, "hd_bem_write_bemio: out of memory");
@@ -28,15 +29,15 @@ int hd_bem_write_bemio(const char *path, const hd_bem_table *t, char *err, size_
   db->g = t->g;
   db->ulen = 1;
   memcpy(db->w, t->w, sizeof *t->w * (size_t)t->nw);
-  memcpy(db->A, t->A, sizeof *t->A * 36 * (size_t)t->nw);
-  memcpy(db->B, t->B, sizeof *t->B * 36 * (size_t)t->nw);
-  if (t->A0) memcpy(db->A0, t->A0, sizeof *t->A0 * 36);
-  if (t->Ainf) memcpy(db->Ainf, t->Ainf, sizeof *t->Ainf * 36);
-  if (t->C) memcpy(db->C, t->C, sizeof *t->C * 36);
+  memcpy(db->A, t->A, sizeof *t->A * nn * (size_t)t->nw);
+  memcpy(db->B, t->B, sizeof *t->B * nn * (size_t)t->nw);
+  if (t->A0) memcpy(db->A0, t->A0, sizeof *t->A0 * nn);
+  if (t->Ainf) memcpy(db->Ainf, t->Ainf, sizeof *t->Ainf * nn);
+  if (t->C) memcpy(db->C, t->C, sizeof *t->C * nn);
   if (nh) {
     memcpy(db->wx, t->w, sizeof *t->w * (size_t)t->nw);
     memcpy(db->head, t->head, sizeof *t->head * (size_t)nh);
-    for (size_t k = 0; k < (size_t)t->nw * nh * 6; k++) {
+    for (size_t k = 0; k < (size_t)t->nw * nh * 6 * nb; k++) {
       db->X_re[k] = creal(t->X[k]);
       db->X_im[k] = cimag(t->X[k]);
     }

@@ -20,7 +20,7 @@ static double now(void) {
 
 double hd_bem_solver_estimate(const hd_bem_solver *s, int nhead) {
   if (!s || s->nr < 1) return NAN;
-  int nu = s->nr, ng = s->ng, nc = 6 + (nhead > 0 ? nhead : 0);
+  int nu = s->nr, ng = s->ng, nc = 6 * s->nbody + (nhead > 0 ? nhead : 0);
   /* The assembly: nu x nu x ng panel integrals; time every column for a
    * spread of rows (about 32), at the frequency 1 rad/s. */
   double K = 1.0 / s->def.g;

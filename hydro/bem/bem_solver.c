@@ -84,11 +84,14 @@ static void panel_gauss(bem_panel *p) {
   for (int g = 0; g < 4; g++) p->qw[g] *= p->area / wsum;
 }
 
-/* Fill panel q from mesh panel p; lid panels are snapped to z = 0 exactly. */
-static int make_panel(const hd_mesh *m, int p, int lid, bem_panel *q, char *err, size_t errlen) {
+/* Fill panel q from mesh panel p (of body b; index = its number over all the
+ * bodies' meshes); lid panels are snapped to z = 0 exactly. */
+static int make_panel(const hd_mesh *m, int p, int lid, int b, int index, const char *pre,
+                      bem_panel *q, char *err, size_t errlen) {
   int nv = hd_mesh_panel_nv(m, p);
   q->nv = nv;
-  q->mesh_index = p;
+  q->mesh_index = index;
+  q->body = b;
   q->lid = lid;
   for (int k = 0; k < nv; k++) {
     int iv = m->v[4 * p + k];
@@ -107,52 +110,67 @@ static int make_panel(const hd_mesh *m, int p, int lid, bem_panel *q, char *err,
     if (2 * sqrt(d) > q->diam) q->diam = 2 * sqrt(d);
   }
   if (!(q->area > 0))
-    return fail(err, errlen, HD_EINVAL, "panel %d is degenerate (area %g m^2)", p + 1, q->area);
+    return fail(err, errlen, HD_EINVAL, "%spanel %d is degenerate (area %g m^2)", pre, p + 1,
+                q->area);
   panel_gauss(q);
   return HD_OK;
 }
-
-/* Wetted panels first, then lid panels (when def->lid). */
-static int collect_panels(hd_bem_solver *s, const hd_mesh *m, char *err, size_t errlen) {
-  s->P = malloc(sizeof *s->P * (m->npanel > 0 ? m->npanel : 1));
+/* Wetted panels first (body by body), then lid panels (when def->lid), from
+ * any body's mesh. */
+static int collect_panels(hd_bem_solver *s, const hd_mesh *const *mesh, int nbody, char *err,
+                          size_t errlen) {
+  int total = 0;
+  for (int b = 0; b < nbody; b++) total += mesh[b]->npanel;
+  s->P = malloc(sizeof *s->P * (total > 0 ? total : 1));
   if (!s->P) return HD_ENOMEM;
-  char *kind = calloc(m->npanel > 0 ? m->npanel : 1, 1); /* 1 wetted, 2 lid */
+  char *kind = calloc(total > 0 ? total : 1, 1); /* 1 wetted, 2 lid */
   if (!kind) return HD_ENOMEM;
   int nw = 0, nl = 0;
-  for (int p = 0; p < m->npanel; p++) {
-    int nv = hd_mesh_panel_nv(m, p);
-    double zmin = INFINITY, zmax = -INFINITY;
-    for (int k = 0; k < nv; k++) {
-      double z = m->z[m->v[4 * p + k]];
-      if (z < zmin) zmin = z;
-      if (z > zmax) zmax = z;
-    }
-    double tol = 1e-9 * (1.0 + fabs(zmin));
-    if (zmin >= -tol) { /* at or above the free surface */
-      if (s->def.lid && zmax <= tol) {
-        kind[p] = 2;
-        nl++;
+  char pre[32] = "";
+  for (int b = 0, off = 0; b < nbody; off += mesh[b++]->npanel) {
+    const hd_mesh *m = mesh[b];
+    int nwb = 0;
+    if (nbody > 1) snprintf(pre, sizeof pre, "body %d: ", b + 1);
+    for (int p = 0; p < m->npanel; p++) {
+      int nv = hd_mesh_panel_nv(m, p);
+      double zmin = INFINITY, zmax = -INFINITY;
+      for (int k = 0; k < nv; k++) {
+        double z = m->z[m->v[4 * p + k]];
+        if (z < zmin) zmin = z;
+        if (z > zmax) zmax = z;
       }
-      continue;
+      double tol = 1e-9 * (1.0 + fabs(zmin));
+      if (zmin >= -tol) { /* at or above the free surface */
+        if (s->def.lid && zmax <= tol) {
+          kind[off + p] = 2;
+          nl++;
+        }
+        continue;
+      }
+      if (zmax > tol) {
+        free(kind);
+        return fail(err, errlen, HD_EINVAL,
+                    "%spanel %d crosses the waterline (z from %g to %g m): the BEM mesh must have "
+                    "a grid line at z = 0",
+                    pre, p + 1, zmin, zmax);
+      }
+      kind[off + p] = 1;
+      nwb++;
     }
-    if (zmax > tol) {
+    if (nwb == 0) {
       free(kind);
-      return fail(err, errlen, HD_EINVAL,
-                  "panel %d crosses the waterline (z from %g to %g m): the BEM mesh must have a "
-                  "grid line at z = 0",
-                  p + 1, zmin, zmax);
+      return fail(err, errlen, HD_EINVAL, "%s%s has no panel below the waterline", pre,
+                  nbody > 1 ? "the body's mesh" : "the mesh");
     }
-    kind[p] = 1;
-    nw++;
-  }
-  if (nw == 0) {
-    free(kind);
-    return fail(err, errlen, HD_EINVAL, "the mesh has no panel below the waterline");
+    nw += nwb;
   }
   int iw = 0, il = nw, rc = HD_OK;
-  for (int p = 0; p < m->npanel && !rc; p++) {
-    if (kind[p] == 1) rc = make_panel(m, p, 0, &s->P[iw++], err, errlen);
-    else if (kind[p] == 2) rc = make_panel(m, p, 1, &s->P[il++], err, errlen);
+  for (int b = 0, off = 0; b < nbody && !rc; off += mesh[b++]->npanel) {
+    if (nbody > 1) snprintf(pre, sizeof pre, "body %d: ", b + 1);
+    for (int p = 0; p < mesh[b]->npanel && !rc; p++) {
+      if (kind[off + p] == 1) rc = make_panel(mesh[b], p, 0, b, off + p, pre, &s->P[iw++], err, errlen);
+      else if (kind[off + p] == 2) rc = make_panel(mesh[b], p, 1, b, off + p, pre, &s->P[il++], err, errlen);
+    }
   }
   free(kind);
   s->nw = nw;
@@ -203,22 +221,37 @@ static void rankine_cache(hd_bem_solver *s) {
   }
 }
 
-int hd_bem_solver_create(const hd_mesh *m, const hd_bem_def *def, hd_bem_solver **out, char *err,
-                         size_t errlen) {
+static int finite3(const double *v) { return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]); }
+
+int hd_bem_solver_create_bodies(const hd_mesh *const *mesh, int nbody, const hd_bem_def *def,
+                                const double (*ref)[3], hd_bem_solver **out, char *err,
+                                size_t errlen) {
   if (out) *out = NULL;
-  if (!m || !def || !out) return fail(err, errlen, HD_EINVAL, "NULL mesh, definition or output");
+  if (!mesh || !def || !out || nbody < 1)
+    return fail(err, errlen, HD_EINVAL, "NULL mesh, definition or output");
+  for (int b = 0; b < nbody; b++)
+    if (!mesh[b]) return fail(err, errlen, HD_EINVAL, "NULL mesh, definition or output");
   if (!(def->rho > 0) || !(def->g > 0) || !(def->near >= 0) ||
       isnan(def->ref[0] + def->ref[1] + def->ref[2]) || isinf(def->ref[0] + def->ref[1] + def->ref[2]))
     return fail(err, errlen, HD_EINVAL, "bad BEM definition (rho %g, g %g, near %g)", def->rho,
                 def->g, def->near);
+  for (int b = 0; ref && b < nbody; b++)
+    if (!finite3(ref[b]))
+      return fail(err, errlen, HD_EINVAL, "body %d: reference point is not finite", b + 1);
   hd_bem_solver *s = calloc(1, sizeof *s);
   if (!s) return HD_ENOMEM;
   s->def = *def;
-  s->npanel_mesh = m->npanel;
+  s->nbody = nbody;
+  s->npanel_mesh = 0;
+  for (int b = 0; b < nbody; b++) s->npanel_mesh += mesh[b]->npanel;
   /* The tabulated wave term (hd_bem_green_wave_fast, hydro/bem/green_table.c)
    * has the same signature: this is the one place to switch. */
   s->green = hd_bem_green_wave_fast;
-  int rc = collect_panels(s, m, err, errlen);
+  s->ref = malloc(sizeof *s->ref * nbody);
+  int rc = s->ref ? HD_OK : HD_ENOMEM;
+  for (int b = 0; !rc && b < nbody; b++)
+    for (int c = 0; c < 3; c++) s->ref[b][c] = ref ? ref[b][c] : def->ref[c];
+  if (!rc) rc = collect_panels(s, mesh, nbody, err, errlen);
   if (!rc) rc = bem_symmetry_setup(s, def->symmetry);
   if (!rc) {
     size_t nn = (size_t)s->ng * s->nr * s->nr;
@@ -236,9 +269,15 @@ int hd_bem_solver_create(const hd_mesh *m, const hd_bem_def *def, hd_bem_solver 
   return HD_OK;
 }
 
+int hd_bem_solver_create(const hd_mesh *m, const hd_bem_def *def, hd_bem_solver **out, char *err,
+                         size_t errlen) {
+  return hd_bem_solver_create_bodies(&m, 1, def, NULL, out, err, errlen);
+}
+
 void hd_bem_solver_free(hd_bem_solver *s) {
   if (!s) return;
   free(s->P);
+  free(s->ref);
   free(s->img);
   free(s->stab);
   free(s->S);
@@ -247,12 +286,13 @@ void hd_bem_solver_free(hd_bem_solver *s) {
 }
 
 static size_t per_solve_bytes(const hd_bem_solver *s, int nhead, int nunk) {
-  size_t nc = 6 + (size_t)nhead, ng = s->ng, nw = s->nw;
+  size_t nc = 6 * (size_t)s->nbody + (size_t)nhead, ng = s->ng, nw = s->nw;
   size_t b = ng * nunk * nunk * sizeof(double complex); /* system matrices */
   b += ng * nunk * nc * sizeof(double complex);         /* right-hand sides, solutions */
   b += ng * (size_t)s->nrw * nc * sizeof(double complex); /* projected normal velocities */
   b += 2 * nw * nc * sizeof(double complex);            /* normal velocities, potentials */
   b += nw * (nhead ? nhead : 1) * sizeof(double complex) + nw * 6 * sizeof(double);
+  b += 3 * 36 * (size_t)s->nbody * s->nbody * sizeof(double complex); /* F and the 6N sums */
   b += nunk * sizeof(lapack_int);
   return b;
 }
@@ -264,6 +304,7 @@ int hd_bem_solver_info(const hd_bem_solver *s, int nhead, hd_bem_info *out) {
   out->symmetry = s->sym;
   out->nsystem = s->ng;
   out->nunknown = s->nr;
+  out->nbody = s->nbody;
   out->bytes_shared = sizeof *s + sizeof *s->P * (size_t)s->np + sizeof *s->img * (size_t)s->nr * s->ng +
                       2 * sizeof(double) * (size_t)s->ng * s->nr * s->nr;
   out->bytes_per_solve = per_solve_bytes(s, nhead, s->nr);
@@ -305,7 +346,7 @@ void bem_wave_panel(const hd_bem_solver *s, double K, const double x[3], int xli
 }
 
 int bem_solve_timed(const hd_bem_solver *s, double omega, int nhead, const double *heading,
-                    double A[36], double B[36], double complex *X, double complex *X_fk,
+                    double *A, double *B, double complex *X, double complex *X_fk,
                     double complex *X_haskind, double complex *phi, bem_timing *tm, char *err,
                     size_t errlen) {
   double t_start = now();
@@ -327,7 +368,8 @@ int bem_solve_timed(const hd_bem_solver *s, double omega, int nhead, const doubl
   /* At infinite frequency G vanishes on z = 0, so lid sources do nothing
    * (and no irregular frequency exists): the lid is left out. */
   int nu = inf ? s->nrw : nr;
-  int nrw = s->nrw, nc = 6 + nh;
+  int n6 = 6 * s->nbody; /* DOFs: the radiation right-hand sides */
+  int nrw = s->nrw, nc = n6 + nh;
   size_t nn = (size_t)nu * nu;
   double complex *M = malloc(sizeof *M * nn * ng);
   double complex *rhs = calloc((size_t)ng * nu * nc, sizeof *rhs);
@@ -337,31 +379,36 @@ int bem_solve_timed(const hd_bem_solver *s, double omega, int nhead, const doubl
   double complex *phiI = malloc(sizeof *phiI * (size_t)nw * (nh ? nh : 1));
   double *nrm = malloc(sizeof *nrm * (size_t)nw * 6);
   lapack_int *piv = malloc(sizeof *piv * nu);
+  /* F (n6 x n6), then the excitation sums xd, xf, xh (n6 each). */
+  double complex *F = calloc((size_t)n6 * n6 + 3 * (size_t)n6, sizeof *F);
   int rc = HD_OK;
-  if (!M || !rhs || !qs || !q || !sol || !phiI || !nrm || !piv) {
+  if (!M || !rhs || !qs || !q || !sol || !phiI || !nrm || !piv || !F) {
     rc = fail(err, errlen, HD_ENOMEM, "out of memory for the BEM system (%d unknowns)", nu);
     goto done;
   }
-  /* Normal velocities: the six radiation problems, then one diffraction
+  /* Normal velocities: the six radiation problems of each body (n_k on its
+   * own panels, 0 on the other bodies'), then one diffraction
    * problem per heading (the incident wave of unit amplitude travelling to
    * heading b, e^{-i w t}: phi_I = -i g / w e^{K z} e^{i K (x cos b + y sin b)},
    * whose normal velocity the diffraction potential cancels). */
   for (int i = 0; i < nw; i++) {
     const bem_panel *p = &s->P[i];
-    double r[3] = {p->c[0] - def->ref[0], p->c[1] - def->ref[1], p->c[2] - def->ref[2]};
+    const double *ref = s->ref[p->body];
+    double r[3] = {p->c[0] - ref[0], p->c[1] - ref[1], p->c[2] - ref[2]};
     double *g = nrm + 6 * i;
     for (int c = 0; c < 3; c++) g[c] = p->n[c];
     g[3] = r[1] * p->n[2] - r[2] * p->n[1];
     g[4] = r[2] * p->n[0] - r[0] * p->n[2];
     g[5] = r[0] * p->n[1] - r[1] * p->n[0];
-    for (int k = 0; k < 6; k++) q[(size_t)nc * i + k] = g[k];
+    for (int k = 0; k < n6; k++) q[(size_t)nc * i + k] = 0;
+    for (int k = 0; k < 6; k++) q[(size_t)nc * i + 6 * p->body + k] = g[k];
     for (int h = 0; h < nh; h++) {
       double cb = cos(heading[h]), sb = sin(heading[h]);
       double complex pI =
           -I * def->g / omega * cexp(K * p->c[2] + I * K * (p->c[0] * cb + p->c[1] * sb));
       double complex dn = pI * K * (p->n[2] + I * (p->n[0] * cb + p->n[1] * sb));
       phiI[(size_t)nh * i + h] = pI;
-      q[(size_t)nc * i + 6 + h] = -dn;
+      q[(size_t)nc * i + n6 + h] = -dn;
     }
   }
   /* Parity parts of the normal velocities on the wetted representatives. */
@@ -455,40 +502,46 @@ int bem_solve_timed(const hd_bem_solver *s, double omega, int nhead, const doubl
         dst[k] = a;
       }
     }
-  /* F_ij = int phi_j n_i dS, phi constant on each panel. */
-  double complex F[36] = {0};
-  for (int p = 0; p < nw; p++)
+  /* F_ij = int phi_j n_i dS, phi constant on each panel; n_i is 0 on the
+   * panels of the bodies other than DOF i's. */
+  for (int p = 0; p < nw; p++) {
+    double complex *Fb = F + (size_t)n6 * 6 * s->P[p].body;
     for (int a = 0; a < 6; a++)
-      for (int b = 0; b < 6; b++)
-        F[6 * a + b] += sol[(size_t)nc * p + b] * nrm[6 * p + a] * s->P[p].area;
+      for (int b = 0; b < n6; b++)
+        Fb[n6 * a + b] += sol[(size_t)nc * p + b] * nrm[6 * p + a] * s->P[p].area;
+  }
   if (phi) {
-    for (size_t k = 0; k < (size_t)s->npanel_mesh * 6; k++) phi[k] = 0;
+    for (size_t k = 0; k < (size_t)s->npanel_mesh * n6; k++) phi[k] = 0;
     for (int p = 0; p < nw; p++)
-      for (int k = 0; k < 6; k++) phi[6 * (size_t)s->P[p].mesh_index + k] = sol[(size_t)nc * p + k];
+      for (int k = 0; k < n6; k++) phi[n6 * (size_t)s->P[p].mesh_index + k] = sol[(size_t)nc * p + k];
   }
   /* Excitation X_i = -i w rho int (phi_I + phi_D) n_i dS directly, and by
    * Haskind's relation -i w rho int (phi_I n_i - phi_i dphi_I/dn) dS from the
    * radiation potentials alone; conjugated to the database's e^{i w t}. */
+  /* With several bodies, DOF k's Haskind integral of phi_k dphi_I/dn runs
+   * over every body (phi_k lives on all of them), its n_k over its own. */
+  double complex *xd = F + (size_t)n6 * n6, *xf = xd + n6, *xh = xf + n6;
   for (int h = 0; h < nh; h++) {
-    double complex xd[6] = {0}, xf[6] = {0}, xh[6] = {0};
+    for (int k = 0; k < 3 * n6; k++) xd[k] = 0;
     for (int p = 0; p < nw; p++) {
-      double complex pI = phiI[(size_t)nh * p + h], pD = sol[(size_t)nc * p + 6 + h];
-      double complex dnI = -q[(size_t)nc * p + 6 + h];
-      for (int k = 0; k < 6; k++) {
-        double nk = nrm[6 * p + k] * s->P[p].area;
+      double complex pI = phiI[(size_t)nh * p + h], pD = sol[(size_t)nc * p + n6 + h];
+      double complex dnI = -q[(size_t)nc * p + n6 + h];
+      int b0 = 6 * s->P[p].body;
+      for (int k = 0; k < n6; k++) {
+        double nk = k >= b0 && k < b0 + 6 ? nrm[6 * p + k - b0] * s->P[p].area : 0.0;
         xf[k] += pI * nk;
         xd[k] += (pI + pD) * nk;
         xh[k] += pI * nk - sol[(size_t)nc * p + k] * dnI * s->P[p].area;
       }
     }
     double complex c = -I * omega * def->rho;
-    for (int k = 0; k < 6; k++) {
-      if (X) X[6 * h + k] = conj(c * xd[k]);
-      if (X_fk) X_fk[6 * h + k] = conj(c * xf[k]);
-      if (X_haskind) X_haskind[6 * h + k] = conj(c * xh[k]);
+    for (int k = 0; k < n6; k++) {
+      if (X) X[(size_t)n6 * h + k] = conj(c * xd[k]);
+      if (X_fk) X_fk[(size_t)n6 * h + k] = conj(c * xf[k]);
+      if (X_haskind) X_haskind[(size_t)n6 * h + k] = conj(c * xh[k]);
     }
   }
-  for (int k = 0; k < 36; k++) {
+  for (int k = 0; k < n6 * n6; k++) {
     if (A) A[k] = -def->rho * creal(F[k]);
     if (B) B[k] = (K > 0) ? -def->rho * omega * cimag(F[k]) : 0.0;
   }
@@ -506,6 +559,7 @@ done:
   free(phiI);
   free(nrm);
   free(piv);
+  free(F);
   if (tm) tm->total = now() - t_start;
   return rc;
 }
@@ -514,6 +568,20 @@ int hd_bem_solver_solve(const hd_bem_solver *s, double omega, int nhead, const d
                         double A[36], double B[36], double complex *X, double complex *X_fk,
                         double complex *X_haskind, double complex *phi, char *err,
                         size_t errlen) {
+  if (s && s->nbody != 1)
+    return fail(err, errlen, HD_EINVAL,
+                "the solver has %d bodies: use hd_bem_solver_solve_bodies (6N x 6N outputs)",
+                s->nbody);
   return bem_solve_timed(s, omega, nhead, heading, A, B, X, X_fk, X_haskind, phi, NULL, err,
                          errlen);
 }
+
+int hd_bem_solver_solve_bodies(const hd_bem_solver *s, double omega, int nhead,
+                               const double *heading, double *A, double *B, double complex *X,
+                               double complex *X_fk, double complex *X_haskind,
+                               double complex *phi, char *err, size_t errlen) {
+  return bem_solve_timed(s, omega, nhead, heading, A, B, X, X_fk, X_haskind, phi, NULL, err,
+                         errlen);
+}
+
+int hd_bem_solver_nbody(const hd_bem_solver *s) { return s ? s->nbody : 0; }

@@ -16,7 +16,8 @@ typedef struct bem_panel {
   double n[3];           /* unit normal into the fluid (lid: as meshed, never used) */
   double area;           /* m^2 */
   double diam;           /* m, largest vertex-to-centroid distance x 2 */
-  int mesh_index;        /* panel number in the mesh (0-based) */
+  int mesh_index;        /* panel number in the meshes, concatenated in body order (0-based) */
+  int body;              /* body whose mesh it came from (lid panels: no DOF, the tag only) */
   int lid;               /* 1: a lid panel in z = 0 (unknown: source strength) */
   int nq;                /* Gauss points for the wave term */
   double q[4][3], qw[4]; /* m, m^2 */
@@ -29,7 +30,9 @@ typedef void (*bem_green_fn)(double K, const double x[3], const double xi[3], do
 
 struct hd_bem_solver {
   hd_bem_def def;
-  int npanel_mesh;  /* panels of the mesh (length of phi / 6) */
+  int npanel_mesh;  /* panels of the meshes, all bodies (length of phi / (6 nbody)) */
+  int nbody;        /* rigid bodies: 6 nbody DOFs, body b owns 6 b .. 6 b + 5 */
+  double (*ref)[3]; /* [nbody] each body's reference point (body 0 of a 1-body solver: def.ref) */
   int np, nw, nl;   /* panels used: P[0 .. nw) wetted, P[nw .. np) lid */
   bem_panel *P;
   /* Symmetry group: ng reflections elem[r] (bit 0: x -> -x, bit 1: y -> -y),
@@ -82,8 +85,9 @@ typedef struct bem_timing {
   double wave, rankine, lu, total;
 } bem_timing;
 
+/* A, B are 6 nbody x 6 nbody, X ... [nhead][6 nbody], phi [npanel_mesh][6 nbody]. */
 int bem_solve_timed(const hd_bem_solver *s, double omega, int nhead, const double *heading,
-                    double A[36], double B[36], double complex *X, double complex *X_fk,
+                    double *A, double *B, double complex *X, double complex *X_fk,
                     double complex *X_haskind, double complex *phi, bem_timing *t, char *err,
                     size_t errlen);
 

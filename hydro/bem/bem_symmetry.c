@@ -8,7 +8,8 @@
  * on one representative panel per orbit with each source panel's images
  * summed with the signs chi(s, r) (docs/theory/bem.md); a panel that is its
  * own image under r (r in its stabiliser) carries no part of a parity odd
- * under r. */
+ * under r. With several bodies a plane is used only when it maps every body's
+ * wetted panels onto the same body's (lid panels carry no DOF: any body's). */
 #include <hydrode/hd_error.h>
 
 #include "hydro/bem/bem_solver.h"
@@ -39,6 +40,7 @@ static int same_point(const double *a, const double *b, double tol) {
 /* Is q the mirror (mask) of p? */
 static int is_mirror(const bem_panel *p, const bem_panel *q, int mask, double tol) {
   if (p->lid != q->lid || p->nv != q->nv) return 0;
+  if (!p->lid && p->body != q->body) return 0; /* bodies mapped onto each other: not used */
   for (int k = 0; k < p->nv; k++) {
     double v[3];
     reflect(p->v + 3 * k, mask, v);

@@ -22,9 +22,9 @@ static int open_fail(const char *path, char *err, size_t errlen) {
  * (forces 1-3, moments 4-6). */
 #define ROUNDOFF 1e-10
 
-static double matrix_entry(const double *M, int i, int j) {
-  double v = M[6 * i + j];
-  return fabs(v) <= ROUNDOFF * sqrt(fabs(M[7 * i] * M[7 * j])) ? 0.0 : v;
+static double matrix_entry(const double *M, int n, int i, int j) {
+  double v = M[n * i + j];
+  return fabs(v) <= ROUNDOFF * sqrt(fabs(M[(n + 1) * i] * M[(n + 1) * j])) ? 0.0 : v;
 }
 
 int hd_bem_write_wamit(const char *root, const hd_bem_table *t, char *err, size_t errlen) {
@@ -38,6 +38,7 @@ int hd_bem_write_wamit(const char *root, const hd_bem_table *t, char *err, size_
       if (err && errlen) snprintf(err, errlen, "hd_bem_write_wamit: frequency %d is %g", k + 1, t->w[k]);
       return HD_EINVAL;
     }
+  int n = 6 * (t->nbody > 1 ? t->nbody : 1); /* modes */
   int pr = (t->digits >= 1 && t->digits <= 17 ? t->digits : 13) - 1; /* %e precision */
   char path[4096];
   snprintf(path, sizeof path, "%s.1", root);
@@ -47,27 +48,28 @@ int hd_bem_write_wamit(const char *root, const hd_bem_table *t, char *err, size_
   const double *lim[2] = {t->A0, t->Ainf};
   for (int l = 0; l < 2; l++) {
     if (!lim[l]) continue;
-    for (int i = 0; i < 6; i++)
-      for (int j = 0; j < 6; j++)
+    for (int i = 0; i < n; i++)
+      for (int j = 0; j < n; j++)
         fprintf(f, "%14.6e %5d %5d %.*e\n", l == 0 ? -1.0 : 0.0, i + 1, j + 1, pr,
-                matrix_entry(lim[l], i, j) / t->rho);
+                matrix_entry(lim[l], n, i, j) / t->rho);
   }
   for (int k = 0; k < t->nw; k++) {
     double per = 2 * M_PI / t->w[k];
-    for (int i = 0; i < 6; i++)
-      for (int j = 0; j < 6; j++)
+    for (int i = 0; i < n; i++)
+      for (int j = 0; j < n; j++)
         fprintf(f, "%20.12e %5d %5d %.*e %.*e\n", per, i + 1, j + 1, pr,
-                matrix_entry(t->A + 36 * k, i, j) / t->rho, pr,
-                matrix_entry(t->B + 36 * k, i, j) / (t->rho * t->w[k]));
+                matrix_entry(t->A + (size_t)n * n * k, n, i, j) / t->rho, pr,
+                matrix_entry(t->B + (size_t)n * n * k, n, i, j) / (t->rho * t->w[k]));
   }
   if (fclose(f) != 0) return open_fail(path, err, errlen);
   if (t->C) {
     snprintf(path, sizeof path, "%s.hst", root);
     f = fopen(path, "w");
     if (!f) return open_fail(path, err, errlen);
-    for (int i = 0; i < 6; i++)
-      for (int j = 0; j < 6; j++)
-        fprintf(f, "%5d %5d %.*e\n", i + 1, j + 1, pr, matrix_entry(t->C, i, j) / (t->rho * t->g));
+    for (int i = 0; i < n; i++)
+      for (int j = 0; j < n; j++)
+        if (i / 6 == j / 6) /* each body's own block */
+          fprintf(f, "%5d %5d %.*e\n", i + 1, j + 1, pr, matrix_entry(t->C, n, i, j) / (t->rho * t->g));
     if (fclose(f) != 0) return open_fail(path, err, errlen);
   }
   if (t->nhead == 0) return HD_OK;
@@ -76,12 +78,12 @@ int hd_bem_write_wamit(const char *root, const hd_bem_table *t, char *err, size_
   if (!f) return open_fail(path, err, errlen);
   for (int k = 0; k < t->nw; k++) {
     double per = 2 * M_PI / t->w[k], big[2] = {0, 0};
-    const double complex *Xk = t->X + (size_t)k * t->nhead * 6;
+    const double complex *Xk = t->X + (size_t)k * t->nhead * n;
     for (int h = 0; h < t->nhead; h++)
-      for (int i = 0; i < 6; i++) big[i / 3] = fmax(big[i / 3], cabs(Xk[6 * h + i]));
+      for (int i = 0; i < n; i++) big[i % 6 / 3] = fmax(big[i % 6 / 3], cabs(Xk[n * h + i]));
     for (int h = 0; h < t->nhead; h++)
-      for (int i = 0; i < 6; i++) {
-        double re = creal(Xk[6 * h + i]), im = cimag(Xk[6 * h + i]), tiny = ROUNDOFF * big[i / 3];
+      for (int i = 0; i < n; i++) {
+        double re = creal(Xk[n * h + i]), im = cimag(Xk[n * h + i]), tiny = ROUNDOFF * big[i % 6 / 3];
         double complex x = ((fabs(re) <= tiny ? 0.0 : re) + I * (fabs(im) <= tiny ? 0.0 : im)) /
                            (t->rho * t->g);
         fprintf(f, "%20.12e %20.12e %5d %.*e %.*e %.*e %.*e\n", per, t->head[h] * 180 / M_PI,

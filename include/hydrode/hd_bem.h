@@ -57,6 +57,23 @@ int hd_bem_solver_create(const hd_mesh *m, const hd_bem_def *def, hd_bem_solver 
                          size_t errlen);
 void hd_bem_solver_free(hd_bem_solver *s); /* accepts NULL */
 
+/* The solver of nbody >= 1 rigid bodies, each with its own mesh mesh[b]
+ * (copied) and reference point ref[b] (m; NULL: def->ref for every body):
+ * 6 nbody DOFs, body b's surge .. yaw are DOFs 6 b .. 6 b + 5 (the hydro
+ * database's order). The radiation problem of DOF (b, k) has normal velocity
+ * n_k on body b's wetted panels and 0 on the other bodies'; lid panels may
+ * sit in any body's mesh (they carry no DOF). A symmetry plane is used only
+ * when it maps every body onto itself (two bodies mirror images of each
+ * other are solved without it). hd_bem_solver_create(m, ...) is the
+ * one-body case. Errors as hd_bem_solver_create, messages prefixed with
+ * "body B: " (1-based) when nbody > 1. */
+int hd_bem_solver_create_bodies(const hd_mesh *const *mesh, int nbody, const hd_bem_def *def,
+                                const double (*ref)[3], hd_bem_solver **out, char *err,
+                                size_t errlen);
+
+/* Bodies of a solver (0 for NULL). */
+int hd_bem_solver_nbody(const hd_bem_solver *s);
+
 #define HD_BEM_SYM_X 1 /* symmetric about the plane x = 0 */
 #define HD_BEM_SYM_Y 2 /* symmetric about the plane y = 0 */
 
@@ -68,6 +85,7 @@ typedef struct hd_bem_info {
   int nunknown;           /* unknowns of each system */
   size_t bytes_shared;    /* bytes held by the solver (the cached Rankine matrices dominate) */
   size_t bytes_per_solve; /* bytes one hd_bem_solver_solve call allocates with nhead headings */
+  int nbody;              /* rigid bodies (6 nbody DOFs) */
 } hd_bem_info;
 
 /* Sizes of the solver and of one solve with nhead headings (0: radiation
@@ -89,11 +107,24 @@ double hd_bem_solver_estimate(const hd_bem_solver *s, int nhead);
  * excitation is computed when nhead > 0 and one of X, X_fk, X_haskind is
  * given. omega = 0 and omega = INFINITY give the limits of A (B = 0) and phi;
  * excitation needs a finite omega > 0. Returns 0, HD_EINVAL with a message
- * (bad omega, headings), HD_ENOMEM, or HD_ENUMERIC (singular system). */
+ * (bad omega, headings, a solver of several bodies), HD_ENOMEM, or
+ * HD_ENUMERIC (singular system). */
 int hd_bem_solver_solve(const hd_bem_solver *s, double omega, int nhead, const double *heading,
                         double A[36], double B[36], double _Complex *X, double _Complex *X_fk,
                         double _Complex *X_haskind, double _Complex *phi, char *err,
                         size_t errlen);
+
+/* hd_bem_solver_solve for a solver of N = hd_bem_solver_nbody(s) bodies,
+ * n6 = 6 N DOFs: A, B n6 x n6 row-major (A[n6 i + j]: force on DOF i per
+ * acceleration of DOF j), X, X_fk, X_haskind [nhead][n6], phi
+ * [npanel][n6] with npanel the panels of all the meshes concatenated in body
+ * order (phi[n6 p + j]: potential of DOF j on panel p). Haskind's relation
+ * for DOF (b, k) integrates n_k over body b and phi_(b,k) dphi_I/dn over every
+ * body. Identical to hd_bem_solver_solve when N = 1. */
+int hd_bem_solver_solve_bodies(const hd_bem_solver *s, double omega, int nhead,
+                               const double *heading, double *A, double *B, double _Complex *X,
+                               double _Complex *X_fk, double _Complex *X_haskind,
+                               double _Complex *phi, char *err, size_t errlen);
 
 /* ---- one-call forms (each builds and frees a solver) ------------------------ */
 
@@ -128,7 +159,9 @@ int hd_bem_excitation(const hd_mesh *m, const hd_bem_def *def, double omega, int
                       const double *heading, double _Complex *X, double _Complex *X_fk,
                       double _Complex *X_haskind, char *err, size_t errlen);
 
-/* A computed database of one body, for the writers. Arrays are the caller's. */
+/* A computed database of nbody bodies (n6 = 6 nbody DOFs; 0 counts as 1),
+ * for the writers: every [36] below is [n6 * n6] and every [6] [n6] then.
+ * Arrays are the caller's. */
 typedef struct hd_bem_table {
   double rho, g;            /* kg/m^3, m/s^2: the nondimensionalisation of the files */
   int nw;                   /* finite frequencies > 0 */
@@ -142,6 +175,8 @@ typedef struct hd_bem_table {
                                (hd_mesh_hydrostatics_compute with mass 0, as WAMIT with VCG = 0
                                and as HydroDyn wants it), or NULL: no .hst */
   int digits;               /* significant digits of the coefficients written, 1..17; 0: 13 */
+  int nbody;                /* bodies (0 or 1: one); C then holds each body's own 6x6 block
+                               (the rest 0) */
 } hd_bem_table;
 
 /* Write ROOT.1 (and ROOT.3 when nhead > 0) in WAMIT's numeric format with
@@ -149,11 +184,13 @@ typedef struct hd_bem_table {
  * Abar = A / rho, Bbar = B / (rho w), PER = -1 for w = 0 and 0 for infinity
  * (no damping column); .3 lines "PER BETA I Mod Pha Re Im" with X / (rho g),
  * BETA and Pha in degrees; and ROOT.hst when t->C is given, lines "I J Cbar"
- * with Cbar = C / (rho g) (ULEN 1); t->digits significant digits (13 when 0). Returns 0,
+ * with Cbar = C / (rho g) (ULEN 1); t->digits significant digits (13 when 0).
+ * Several bodies: modes 1 .. 6 nbody in .1 and .3 (hydro/wamit.c reads them
+ * back as nbody bodies), .hst only the bodies' diagonal 6x6 blocks. Returns 0,
  * HD_EINVAL (bad table) or HD_EIO with the file named in err. */
 int hd_bem_write_wamit(const char *root, const hd_bem_table *t, char *err, size_t errlen);
 
-/* Write the table as a WEC-Sim BEMIO HDF5 file (hydro/bemio_h5.h: one body,
+/* Write the table as a WEC-Sim BEMIO HDF5 file (hydro/bemio_h5.h: t->nbody bodies,
  * water depth 'infinite'); A(0) is kept in the file's exact hydrode copy
  * only, as BEMIO has no slot for it; the frequency list of radiation and
  * excitation is the same. Returns 0, HD_EINVAL, HD_ENOMEM or HD_EIO. */

@@ -69,7 +69,7 @@ static void test_round_trip(void **state) {
   hd_mesh_hydrostatics hs;
   const double ref[3] = {0, 0, 0}, cog[3] = {0, 0, 0};
   assert_int_equal(hd_mesh_hydrostatics_compute(m, d.rho, d.g, ref, 0.0, cog, &hs), 0);
-  hd_bem_table t = {d.rho, d.g, 3, w, A, B, A0, Ainf, 2, head, X, hs.C, 0};
+  hd_bem_table t = {d.rho, d.g, 3, w, A, B, A0, Ainf, 2, head, X, hs.C, 0, 1};
   char root[512], err[512] = "";
   snprintf(root, sizeof root, "%s/test_bem_wamit_hemi", HD_BUILD_DIR);
   assert_int_equal(hd_bem_write_wamit(root, &t, err, sizeof err), 0);
