@@ -68,6 +68,7 @@ set(HD_SOURCES
   hydro/bem/bem_wamit.c
   hydro/bem/bem_db.c
   hydro/bem/bem_estimate.c
+  hydro/bem/bem_piston.c
   mooring/catenary.c
   mooring/lumped.c
   mooring/quasi_static.c

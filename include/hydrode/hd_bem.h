@@ -126,6 +126,23 @@ int hd_bem_solver_solve_bodies(const hd_bem_solver *s, double omega, int nhead,
                                double _Complex *X_fk, double _Complex *X_haskind,
                                double _Complex *phi, char *err, size_t errlen);
 
+/* OWC chambers as thin piston bodies (docs/theory/bem.md): every opening of
+ * d open to the deck (cap_depth <= 0) is closed by a flat horizontal plate
+ * `depth` m below still water (0 < depth < draft; e.g. 0.05), meshed on the
+ * hull's grid as the generator's capped moonpool, and that plate's panels
+ * (one face, normal down into the water column) become a rigid body of
+ * their own: piston[k] for the k-th open chamber in opening order, *npiston
+ * of them (room for d->nopen). *hull is the rest of the capped hull (its
+ * wetted surface ends at the pistons' edges); hull and pistons together are
+ * the closed capped hull, so hd_bem_solver_create_bodies({hull + lid,
+ * piston[0], ...}) solves them together, with hd_barge_lid(d) as the lid.
+ * A piston's heave is the water column's mean surface motion; its buoyancy
+ * restoring is rho g times the chamber's area (its own waterplane), not the
+ * plate's "volume". Returns 0, HD_EINVAL with a message (no open chamber,
+ * depth out of range, bad geometry) or HD_ENOMEM; the caller frees the meshes. */
+int hd_bem_owc_pistons(const hd_barge_def *d, double depth, hd_mesh **hull, hd_mesh **piston,
+                       int *npiston, char *err, size_t errlen);
+
 /* ---- one-call forms (each builds and frees a solver) ------------------------ */
 
 /* Added mass A (6x6 row-major, kg, kg m, kg m^2) and radiation damping B

@@ -23,6 +23,15 @@
  *    (which maps each onto itself), and give the no-symmetry solve to 1e-9;
  *  - writer: the .1/.3/.hst of two bodies read back by hydro/wamit.c as a
  *    two-body database;
+ *  - OWC piston (hd_bem_owc_pistons): barge with its chamber's cap plate as a
+ *    second body, both moving together = the capped barge as one body to
+ *    1e-9; the piston's heave added mass exceeds the water column's mass
+ *    rho S (draft - depth) at every frequency, its damping is positive (up to
+ *    1.5 rad/s, where it is converged at these panels), and
+ *    the piston resonance rho g S = w^2 A_pp (massless piston, its own
+ *    waterplane restoring) is below the bare column's sqrt(g / (draft -
+ *    depth)) and near Fukuda's moonpool estimate w^2 = g / (draft + 0.41
+ *    sqrt(S)) (an empirical fit, so within 15 %);
  *  - CLI: `hydrode bem A.gdf B.gdf --ref .. --ref ..` against the library
  *    called directly (a second path through the same solver: argument
  *    handling, per-body reference points and hydrostatics, the writer). */
@@ -459,6 +468,103 @@ static void test_cli_two_bodies(void **state) {
   hd_mesh_free(ma);
 }
 
+static void test_owc_piston(void **state) {
+  (void)state;
+  hd_barge_def d = hd_barge_default();
+  d.width = d.length = 20;
+  d.height = 8;
+  d.draft = 4;
+  d.panel_size = 2;
+  d.nopen = 1;
+  d.open[0] = (hd_barge_opening){{0, 0}, {6, 6}, 0};
+  const double depth = 0.05, S = 36, rho = 1025, g = 9.81;
+  char err[256] = "";
+  hd_mesh *hull = NULL, *pist[1] = {NULL};
+  int np = 0;
+  assert_int_equal(hd_bem_owc_pistons(&d, depth, &hull, pist, &np, err, sizeof err), 0);
+  assert_int_equal(np, 1);
+  hd_mesh *lid = hd_barge_lid(&d, err, sizeof err), *hl = hd_mesh_merge(hull, lid);
+  /* the same capped hull as one body */
+  hd_barge_def c = d;
+  c.open[0].cap_depth = depth;
+  hd_mesh *capped = hd_barge_mesh(&c, err, sizeof err), *cl = hd_mesh_merge(capped, lid);
+  assert_non_null(cl);
+  const hd_mesh *two[2] = {hl, pist[0]}, *one[1] = {cl};
+  const double ref[2][3] = {{0.5, -0.3, -1}, {0.5, -0.3, -1}};
+  hd_bem_info i2;
+  hd_bem_solver *s2 = make(two, 2, ref, 1, &i2), *s1 = make(one, 1, ref, 1, NULL);
+  double pa = 0;
+  for (int p = 0; p < pist[0]->npanel; p++) {
+    double n[3], a, ctr[3];
+    hd_mesh_panel_geometry(pist[0], p, n, &a, ctr);
+    pa += a;
+    assert_true(n[2] < -0.999 && fabs(ctr[2] + depth) < 1e-12);
+  }
+  printf("  barge 20 m, 6 x 6 m chamber, 2 m panels: %d wetted + %d lid panels, piston %d panels "
+         "(%.6g m^2) at %.2f m, symmetry %d\n", i2.npanel, i2.nlid, pist[0]->npanel, pa, depth,
+         i2.symmetry);
+  assert_true(fabs(pa - S) < 1e-9);
+  assert_int_equal(i2.symmetry, HD_BEM_SYM_X | HD_BEM_SYM_Y);
+  const double head[1] = {0.4}, wsum[3] = {0.0, INFINITY, 0.8};
+  double worst = 0;
+  for (int k = 0; k < 3; k++) {
+    double A2[144], B2[144], A1[36], B1[36], As[36] = {0}, Bs[36] = {0};
+    double complex X2[12], X1[6];
+    int nh = k == 2;
+    solve(s2, wsum[k], nh, head, A2, B2, nh ? X2 : NULL, NULL);
+    solve(s1, wsum[k], nh, head, A1, B1, nh ? X1 : NULL, NULL);
+    for (int i = 0; i < 12; i++)
+      for (int j = 0; j < 12; j++) {
+        As[6 * (i % 6) + j % 6] += A2[12 * i + j];
+        Bs[6 * (i % 6) + j % 6] += B2[12 * i + j];
+      }
+    double e = 0;
+    for (int i = 0; i < 36; i++)
+      e = fmax(e, fmax(fabs(As[i] - A1[i]) / maxabs(A1, 36), nh ? fabs(Bs[i] - B1[i]) / maxabs(B1, 36) : 0));
+    for (int i = 0; nh && i < 6; i++) e = fmax(e, cabs(X2[i] + X2[6 + i] - X1[i]) / cabs(X1[2]));
+    worst = fmax(worst, e);
+  }
+  printf("    barge + piston moving together vs the capped barge: %.1e\n", worst);
+  assert_true(worst < 1e-9);
+  /* the piston's heave over frequency */
+  double col = rho * S * (d.draft - depth), wres = NAN, fprev = NAN, wprev = 0, bmax = 0, wbmax = 0;
+  double amin = INFINITY;
+  for (double w = 0.5; w <= 2.0 + 1e-9; w += 0.05) {
+    double A2[144], B2[144];
+    solve(s2, w, 0, NULL, A2, B2, NULL, NULL);
+    double a = A2[12 * 8 + 8], b = B2[12 * 8 + 8], f = rho * g * S - w * w * a;
+    amin = fmin(amin, a);
+    /* positive where converged: above 1.5 rad/s B_pp is below a quarter of its peak and the
+     * 2 m panels' error (about 600 N s/m, 1 m against 2 m) turns it negative from 1.67 rad/s */
+    if (w < 1.5 + 1e-9) assert_true(b > 0);
+    if (b > bmax) bmax = b, wbmax = w;
+    if (isnan(wres) && !isnan(fprev) && fprev > 0 && f <= 0) wres = wprev + (w - wprev) * fprev / (fprev - f);
+    fprev = f;
+    wprev = w;
+  }
+  double wcol = sqrt(g / (d.draft - depth)), wfuk = sqrt(g / (d.draft + 0.41 * sqrt(S)));
+  printf("    piston heave: A_pp min %.4g kg (column mass %.4g kg); resonance %.3f rad/s (bare "
+         "column %.3f, Fukuda %.3f: %+.1f %%), B_pp peak %.4g N s/m at %.2f rad/s\n", amin, col,
+         wres, wcol, wfuk, 100 * (wres / wfuk - 1), bmax, wbmax);
+  assert_true(amin > col);
+  assert_true(wres < wcol);
+  assert_true(fabs(wres / wfuk - 1) < 0.15);
+  hd_bem_solver_free(s1);
+  hd_bem_solver_free(s2);
+  hd_mesh_free(hull);
+  hd_mesh_free(pist[0]);
+  hd_mesh_free(lid);
+  hd_mesh_free(hl);
+  hd_mesh_free(capped);
+  hd_mesh_free(cl);
+  /* bad input */
+  assert_int_equal(hd_bem_owc_pistons(&d, 5.0, &hull, pist, &np, err, sizeof err), HD_EINVAL);
+  printf("  %s\n", err);
+  d.nopen = 0;
+  assert_int_equal(hd_bem_owc_pistons(&d, depth, &hull, pist, &np, err, sizeof err), HD_EINVAL);
+  printf("  %s\n", err);
+}
+
 static void test_bad_input(void **state) {
   (void)state;
   hd_mesh *a = box(10, 10, 4, 5, 0, 0, 0);
@@ -495,7 +601,8 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_split_hull),       cmocka_unit_test(test_two_boxes),
       cmocka_unit_test(test_wide_spacing),     cmocka_unit_test(test_wamit_two_bodies),
-      cmocka_unit_test(test_cli_two_bodies),   cmocka_unit_test(test_bad_input),
+      cmocka_unit_test(test_owc_piston),       cmocka_unit_test(test_cli_two_bodies),
+      cmocka_unit_test(test_bad_input),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
