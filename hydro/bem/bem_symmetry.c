@@ -8,8 +8,9 @@
  * on one representative panel per orbit with each source panel's images
  * summed with the signs chi(s, r) (docs/theory/bem.md); a panel that is its
  * own image under r (r in its stabiliser) carries no part of a parity odd
- * under r. With several bodies a plane is used only when it maps every body's
- * wetted panels onto the same body's (lid panels carry no DOF: any body's). */
+ * under r. With several bodies only the panels count, not which body they
+ * belong to: a plane may map one body onto another (the radiation right-hand
+ * side of a DOF has no parity of its own, and is projected like any other). */
 #include <hydrode/hd_error.h>
 
 #include "hydro/bem/bem_solver.h"
@@ -40,7 +41,6 @@ static int same_point(const double *a, const double *b, double tol) {
 /* Is q the mirror (mask) of p? */
 static int is_mirror(const bem_panel *p, const bem_panel *q, int mask, double tol) {
   if (p->lid != q->lid || p->nv != q->nv) return 0;
-  if (!p->lid && p->body != q->body) return 0; /* bodies mapped onto each other: not used */
   for (int k = 0; k < p->nv; k++) {
     double v[3];
     reflect(p->v + 3 * k, mask, v);

@@ -62,9 +62,10 @@ void hd_bem_solver_free(hd_bem_solver *s); /* accepts NULL */
  * 6 nbody DOFs, body b's surge .. yaw are DOFs 6 b .. 6 b + 5 (the hydro
  * database's order). The radiation problem of DOF (b, k) has normal velocity
  * n_k on body b's wetted panels and 0 on the other bodies'; lid panels may
- * sit in any body's mesh (they carry no DOF). A symmetry plane is used only
- * when it maps every body onto itself (two bodies mirror images of each
- * other are solved without it). hd_bem_solver_create(m, ...) is the
+ * sit in any body's mesh (they carry no DOF). Symmetry planes are those of
+ * all the panels together (a plane may map one body onto another: the
+ * right-hand sides are projected on the parities like any other).
+ * hd_bem_solver_create(m, ...) is the
  * one-body case. Errors as hd_bem_solver_create, messages prefixed with
  * "body B: " (1-based) when nbody > 1. */
 int hd_bem_solver_create_bodies(const hd_mesh *const *mesh, int nbody, const hd_bem_def *def,

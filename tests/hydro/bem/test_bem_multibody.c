@@ -19,8 +19,10 @@
  *    far-field answer B_33 J0(k d) for two identical nearly isotropic
  *    radiators (the energy flux of the superposed ring waves), within the
  *    scattering correction O((k a)^2 / sqrt(k d));
- *  - symmetry: two bodies mapped onto each other by x = 0 keep only y = 0
- *    (which maps each onto itself), and give the no-symmetry solve to 1e-9;
+ *  - symmetry: the parity systems against the full system (the same discrete
+ *    problem solved a second way) to 1e-9, for two different boxes (y = 0
+ *    only) and for a mirror pair (x = 0 maps one box onto the other, y = 0
+ *    each onto itself), reference points off the planes;
  *  - writer: the .1/.3/.hst of two bodies read back by hydro/wamit.c as a
  *    two-body database;
  *  - OWC piston (hd_bem_owc_pistons): barge with its chamber's cap plate as a
@@ -156,7 +158,7 @@ static void test_split_hull(void **state) {
   assert_int_equal(i2.npanel, i1.npanel);
   assert_int_equal(i2.nlid, i1.nlid);
   assert_int_equal(i2.nbody, 2);
-  assert_int_equal(i2.symmetry, HD_BEM_SYM_Y); /* x = 0 maps the halves onto each other */
+  assert_int_equal(i2.symmetry, HD_BEM_SYM_X | HD_BEM_SYM_Y); /* x = 0 maps half onto half */
   const double ws[3] = {0.0, INFINITY, 0.7}, head[2] = {0.3, 2.0};
   double worst = 0;
   for (int k = 0; k < 3; k++) {
@@ -277,6 +279,43 @@ static void test_two_boxes(void **state) {
   assert_true(wneg < 1e-3);
   assert_true(wnew < 0.05);
   assert_true(whask < 0.05);
+  hd_bem_solver_free(ss);
+  hd_bem_solver_free(sf);
+  hd_mesh_free(a);
+  hd_mesh_free(b);
+}
+
+/* A mirror pair: x = 0 maps box 1 onto box 2. Parity systems against the full system. */
+static void test_mirror_pair(void **state) {
+  (void)state;
+  hd_mesh *a = box(10, 8, 4, 2, 1, -9, 0), *b = box(10, 8, 4, 2, 1, 9, 0);
+  const hd_mesh *m[2] = {a, b};
+  const double ref[2][3] = {{-9, 0.3, -1}, {7, -0.2, 0}};
+  hd_bem_info is, inos;
+  hd_bem_solver *ss = make(m, 2, ref, 1, &is), *sf = make(m, 2, ref, 0, &inos);
+  printf("  mirror pair of 10x8x4 m boxes, gap 8 m: symmetry %d (%d systems of %d), none: %d\n",
+         is.symmetry, is.nsystem, is.nunknown, inos.nunknown);
+  assert_int_equal(is.symmetry, HD_BEM_SYM_X | HD_BEM_SYM_Y);
+  assert_int_equal(is.nsystem, 4);
+  const double ws[3] = {0.0, INFINITY, 0.8}, head[2] = {0.3, 2.0};
+  double worst = 0;
+  for (int k = 0; k < 3; k++) {
+    double A[144], B[144], Af[144], Bf[144];
+    double complex X[24], Xh[24], Xf[24], Xhf[24];
+    int nh = k == 2 ? 2 : 0;
+    solve(ss, ws[k], nh, head, A, B, nh ? X : NULL, nh ? Xh : NULL);
+    solve(sf, ws[k], nh, head, Af, Bf, nh ? Xf : NULL, nh ? Xhf : NULL);
+    double e = 0, sX = 0;
+    for (int i = 0; i < 144; i++) {
+      e = fmax(e, fabs(A[i] - Af[i]) / maxabs(Af, 144));
+      if (nh) e = fmax(e, fabs(B[i] - Bf[i]) / maxabs(Bf, 144));
+    }
+    for (int i = 0; nh && i < 24; i++) sX = fmax(sX, cabs(Xf[i]));
+    for (int i = 0; nh && i < 24; i++) e = fmax(e, fmax(cabs(X[i] - Xf[i]), cabs(Xh[i] - Xhf[i])) / sX);
+    printf("    w %.2f: symmetric vs full %.1e; heave coupling A_3,9 %.5g kg\n", ws[k], e, A[12 * 2 + 8]);
+    worst = fmax(worst, e);
+  }
+  assert_true(worst < 1e-9);
   hd_bem_solver_free(ss);
   hd_bem_solver_free(sf);
   hd_mesh_free(a);
@@ -600,6 +639,7 @@ static void test_bad_input(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_split_hull),       cmocka_unit_test(test_two_boxes),
+      cmocka_unit_test(test_mirror_pair),
       cmocka_unit_test(test_wide_spacing),     cmocka_unit_test(test_wamit_two_bodies),
       cmocka_unit_test(test_owc_piston),       cmocka_unit_test(test_cli_two_bodies),
       cmocka_unit_test(test_bad_input),
