@@ -32,6 +32,7 @@ static void usage(FILE *f) {
           "                   [--headings LIST]\n"
           "                   [--rho RHO] [--g G] [--ref X,Y,Z] [--panel-size H] [--body NAME]\n"
           "                   [--threads N] [--no-lid] [--no-symmetry] [--digits N] [--h5] [-q]\n"
+          "                   [--pistons D]\n"
           "\n"
           "Radiation (A, B, A(0), A(inf)), hydrostatics and, with --headings, excitation of\n"
           "the hull in MESH (.gdf, .stl or barge:PRESET with PRESET box, owc4 or iti) or in\n"
@@ -50,6 +51,8 @@ static void usage(FILE *f) {
           "  --no-lid     no interior lid against irregular frequencies (default: the\n"
           "               barge generator's lid, or the lid panels at z = 0 of a mesh file)\n"
           "  --no-symmetry  solve the full system even when the hull is symmetric\n"
+          "  --pistons D  a barge:PRESET's chambers open to the deck as piston bodies: plates D m\n"
+          "               below still water (e.g. 0.05), bodies 2.. about each chamber's centre\n"
           "  --digits     significant digits written (default 7, as WAMIT's own files)\n"
           "  --h5         also write ROOT.h5 (WEC-Sim BEMIO)\n"
           "  -q           no progress bar\n");
@@ -241,6 +244,7 @@ int app_cmd_bem(int argc, char **argv) {
   hd_bem_def def = hd_bem_default();
   double h = 1.0, rho = NAN, g = NAN, ref[3] = {NAN, NAN, NAN}, refs[MAX_BODIES][3];
   int npath = 0, nref = 0;
+  double pdepth = 0; /* --pistons: chamber pistons this deep (m), 0 none */
   int threads = (int)sysconf(_SC_NPROCESSORS_ONLN), digits = 7, h5 = 0, quiet = 0;
   if (threads < 1) threads = 1;
   for (int i = 1; i < argc; i++) {
@@ -257,7 +261,7 @@ int app_cmd_bem(int argc, char **argv) {
                 !strcmp(a, "--headings") ||
                 !strcmp(a, "--rho") || !strcmp(a, "--g") || !strcmp(a, "--ref") ||
                 !strcmp(a, "--panel-size") || !strcmp(a, "--threads") || !strcmp(a, "--digits") ||
-                !strcmp(a, "--body");
+                !strcmp(a, "--body") || !strcmp(a, "--pistons");
     if (takes && !v) {
       fprintf(stderr, "hydrode: bem: %s needs a value\n", a);
       return APP_EXIT_INPUT;
@@ -271,6 +275,7 @@ int app_cmd_bem(int argc, char **argv) {
     else if (!strcmp(a, "--rho")) rho = strtod(v, &e);
     else if (!strcmp(a, "--g")) g = strtod(v, &e);
     else if (!strcmp(a, "--panel-size")) h = strtod(v, &e);
+    else if (!strcmp(a, "--pistons")) pdepth = strtod(v, &e);
     else if (!strcmp(a, "--threads") || !strcmp(a, "--digits")) {
       long n = strtol(v, &e, 10);
       if (!*e && (n < 1 || n > (a[2] == 't' ? 256 : 17))) {
@@ -308,6 +313,11 @@ int app_cmd_bem(int argc, char **argv) {
       return APP_EXIT_INPUT;
     }
     i++;
+  }
+  if (pdepth != 0 && (npath != 1 || strncmp(paths[0], "barge:", 6) || nref > 1 || !(pdepth > 0))) {
+    fprintf(stderr, "hydrode: bem: --pistons needs one barge:PRESET mesh, a depth > 0 and at most "
+                    "one --ref (the hull's)\n");
+    return APP_EXIT_INPUT;
   }
   if (nref > 1 && nref != npath) {
     fprintf(stderr, "hydrode: bem: --ref: given %d times for %d bodies (once for all, or once per "
@@ -352,6 +362,8 @@ int app_cmd_bem(int argc, char **argv) {
   char err[1024] = "";
   hd_mesh *hull[MAX_BODIES] = {NULL}, *lid[MAX_BODIES] = {NULL}, *both[MAX_BODIES] = {NULL};
   const hd_mesh *solve_mesh[MAX_BODIES];
+  hd_mesh *phull = NULL;           /* --pistons: the hull's wetted surface without the plates */
+  int pist_open[MAX_BODIES] = {0}; /* --pistons: 1 + the opening of body b's piston, 0 the hull */
   hd_bem_solver *solver = NULL;
   double *w = NULL, *A = NULL, *B = NULL, *A0 = NULL, *Ainf = NULL, *C = NULL;
   double complex *X = NULL;
@@ -368,19 +380,53 @@ int app_cmd_bem(int argc, char **argv) {
     if (b == 0 || scene) srho = brho, sg = bg;
     anylid |= lid[b] != NULL;
   }
+  /* --pistons: the chambers' water columns as bodies 2 .. 1 + n, each
+   * about its chamber's centre at z = 0; the hull's hydrostatics stay the
+   * open barge's (its waterplane without the chambers). */
+  if (pdepth > 0) {
+    hd_barge_def bd;
+    hd_barge_preset(paths[0] + 6, &bd);
+    bd.panel_size = h;
+    hd_mesh *pm[HD_BARGE_MAX_OPENINGS] = {NULL};
+    int np = 0, prc = hd_bem_owc_pistons(&bd, pdepth, &phull, pm, &np, err, sizeof err);
+    if (!prc && 1 + np > MAX_BODIES) {
+      snprintf(err, sizeof err, "%d chambers: more than %d bodies", np, MAX_BODIES);
+      prc = HD_EINVAL;
+    }
+    if (prc) {
+      for (int k = 0; k < np; k++) hd_mesh_free(pm[k]);
+      app_report(paths[0], err);
+      rc = APP_EXIT_INPUT;
+      goto done;
+    }
+    for (int k = 0, o = 0; k < np; k++, o++) {
+      while (bd.open[o].cap_depth > 0) o++; /* capped openings have no piston */
+      hull[1 + k] = pm[k];
+      pist_open[1 + k] = 1 + o;
+      sref[1 + k][0] = bd.open[o].center[0];
+      sref[1 + k][1] = bd.open[o].center[1];
+      sref[1 + k][2] = 0;
+      paths[1 + k] = paths[0];
+    }
+    nb = 1 + np;
+    n6 = 6 * nb;
+    nn = (size_t)n6 * n6;
+  }
   def.rho = isnan(rho) ? srho : rho;
   def.g = isnan(g) ? sg : g;
   for (int b = 0; b < nb; b++)
-    for (int c = 0; c < 3; c++) bref[b][c] = nref == 0 ? sref[b][c] : refs[nref > 1 ? b : 0][c];
+    for (int c = 0; c < 3; c++)
+      bref[b][c] = nref == 0 || pist_open[b] ? sref[b][c] : refs[nref > 1 ? b : 0][c];
   for (int c = 0; c < 3; c++) def.ref[c] = bref[0][c];
   /* The lid joins the hull in the solver's copy only; hydrostatics use the hull. */
   for (int b = 0; b < nb; b++) {
-    if (lid[b] && def.lid && !(both[b] = hd_mesh_merge(hull[b], lid[b]))) {
+    const hd_mesh *sh = b == 0 && phull ? phull : hull[b];
+    if (lid[b] && def.lid && !(both[b] = hd_mesh_merge(sh, lid[b]))) {
       app_report(paths[b], "out of memory");
       rc = APP_EXIT_NUMERIC;
       goto done;
     }
-    solve_mesh[b] = both[b] ? both[b] : hull[b];
+    solve_mesh[b] = both[b] ? both[b] : sh;
   }
   double t0 = now();
   if ((rc = hd_bem_solver_create_bodies(solve_mesh, nb, &def, (const double(*)[3])bref, &solver,
@@ -397,7 +443,7 @@ int app_cmd_bem(int argc, char **argv) {
   double est = hd_bem_solver_estimate(solver, nh);
   double mem = (double)info.bytes_shared + (double)threads * info.bytes_per_solve;
   char what[64] = "";
-  if (nb > 1) snprintf(what, sizeof what, " (%d bodies)", nb);
+  if (nb > 1) snprintf(what, sizeof what, " (%d bodies%s)", nb, phull ? ": hull and chamber pistons" : "");
   printf("hydrode bem: %s%s: %d wetted panels, %d lid panels%s, symmetry %s%s%s: %d system%s of %d "
          "unknowns\n",
          path, what, info.npanel, info.nlid, anylid && !def.lid ? " (lid off)" : "",
@@ -451,9 +497,20 @@ int app_cmd_bem(int argc, char **argv) {
   /* Each body's buoyancy restoring about its own reference point, on the
    * diagonal block (bodies are not coupled hydrostatically). */
   const double zero[3] = {0, 0, 0};
+  hd_barge_def pd;
+  if (phull) hd_barge_preset(paths[0] + 6, &pd);
   for (int b = 0; b < nb; b++) {
     hd_mesh_hydrostatics hs;
-    hd_mesh_hydrostatics_compute(hull[b], def.rho, def.g, bref[b], 0.0, zero, &hs);
+    if (pist_open[b]) { /* the chamber's own waterplane, about its centre */
+      const hd_barge_opening *o = &pd.open[pist_open[b] - 1];
+      double S = o->size[0] * o->size[1], rg = def.rho * def.g;
+      memset(hs.C, 0, sizeof hs.C);
+      hs.C[14] = rg * S;
+      hs.C[21] = rg * S * o->size[1] * o->size[1] / 12;
+      hs.C[28] = rg * S * o->size[0] * o->size[0] / 12;
+    } else {
+      hd_mesh_hydrostatics_compute(hull[b], def.rho, def.g, bref[b], 0.0, zero, &hs);
+    }
     for (int i = 0; i < 6; i++)
       for (int j = 0; j < 6; j++) C[(size_t)n6 * (6 * b + i) + 6 * b + j] = hs.C[6 * i + j];
   }
@@ -474,6 +531,7 @@ int app_cmd_bem(int argc, char **argv) {
          nh ? ", .3" : "", h5 ? ", .h5" : "", now() - t0, (now() - t1) * threads / (nw + 2));
 done:
   hd_bem_solver_free(solver);
+  hd_mesh_free(phull);
   for (int b = 0; b < nb; b++) {
     hd_mesh_free(hull[b]);
     hd_mesh_free(lid[b]);

@@ -34,6 +34,9 @@
  *    waterplane restoring) is below the bare column's sqrt(g / (draft -
  *    depth)) and near Fukuda's moonpool estimate w^2 = g / (draft + 0.41
  *    sqrt(S)) (an empirical fit, so within 15 %);
+ *  - CLI --pistons: the owc4 barge's 5 bodies against the library, the
+ *    hull's restoring rho g 1500 m^2 (its waterplane without the chambers)
+ *    and each piston's rho g S, rho g S b^2 / 12 (its chamber's waterplane);
  *  - CLI: `hydrode bem A.gdf B.gdf --ref .. --ref ..` against the library
  *    called directly (a second path through the same solver: argument
  *    handling, per-body reference points and hydrostatics, the writer). */
@@ -604,6 +607,74 @@ static void test_owc_piston(void **state) {
   printf("  %s\n", err);
 }
 
+/* `hydrode bem barge:owc4 --pistons 0.05`: hull and four chamber pistons. */
+static void test_cli_pistons(void **state) {
+  (void)state;
+  char dir[600], root[800], args[2000], err[512] = "";
+  snprintf(dir, sizeof dir, "%s", HD_BUILD_DIR);
+  snprintf(root, sizeof root, "%s/test_bem_mb_pistons", dir);
+  snprintf(args, sizeof args,
+           "bem barge:owc4 --panel-size 4 --pistons 0.05 --periods 8 --digits 15 -q -o '%s'", root);
+  cli_result r = run_cli(dir, args);
+  printf("%s%s", r.out, r.err);
+  assert_int_equal(r.code, 0);
+  assert_non_null(strstr(r.out, "(5 bodies: hull and chamber pistons)"));
+  result_free(&r);
+  const double rho = 1025, g = 9.81;
+  hd_hydro_db *db = hd_wamit_read(root, rho, g, 1.0, err, sizeof err);
+  if (!db) printf("  %s\n", err);
+  assert_non_null(db);
+  assert_int_equal(db->nbody, 5);
+  /* the library on the same bodies */
+  hd_barge_def d;
+  assert_int_equal(hd_barge_preset("owc4", &d), 0);
+  d.panel_size = 4;
+  hd_mesh *hull = NULL, *pist[4] = {NULL}, *lid = hd_barge_lid(&d, err, sizeof err);
+  int np = 0;
+  assert_int_equal(hd_bem_owc_pistons(&d, 0.05, &hull, pist, &np, err, sizeof err), 0);
+  assert_int_equal(np, 4);
+  hd_mesh *hl = hd_mesh_merge(hull, lid);
+  const hd_mesh *m[5] = {hl, pist[0], pist[1], pist[2], pist[3]};
+  double ref[5][3] = {{0, 0, 0}};
+  for (int k = 0; k < 4; k++) ref[1 + k][0] = d.open[k].center[0], ref[1 + k][1] = d.open[k].center[1];
+  hd_bem_solver *s = make(m, 5, (const double(*)[3])ref, 1, NULL);
+  static double A[900], B[900];
+  solve(s, 2 * M_PI / 8, 0, NULL, A, B, NULL, NULL);
+  double e = 0;
+  for (int i = 0; i < 900; i++) {
+    double sa = sqrt(fabs(A[31 * (i / 30)] * A[31 * (i % 30)]));
+    if (sa > 0) e = fmax(e, fabs(db->A[i] - A[i]) / sa);
+  }
+  /* hydrostatics: the hull's waterplane without the chambers (1500 m^2, hd_mesh.h), each
+   * piston its 5 x 5 m chamber */
+  double c33 = db->C[30 * 2 + 2], p33 = db->C[30 * 8 + 8], p44 = db->C[30 * 9 + 9];
+  printf("  CLI vs library A %.1e; C33 hull %.7g N/m (rho g 1500 %.7g), piston %.7g (rho g 25 "
+         "%.7g), piston C44 %.7g (rho g 25^2/12 %.7g); piston A33 %.4g kg (column %.4g kg)\n", e,
+         c33, rho * g * 1500, p33, rho * g * 25, p44, rho * g * 625 / 12, A[30 * 8 + 8],
+         rho * 25 * 3.95);
+  assert_true(e < 1e-12);
+  assert_true(fabs(c33 - rho * g * 1500) < 1e-9 * c33);
+  assert_true(fabs(p33 - rho * g * 25) < 1e-9 * p33);
+  assert_true(fabs(p44 - rho * g * 625 / 12) < 1e-9 * p44);
+  assert_true(A[30 * 8 + 8] > rho * 25 * 3.95);
+  hd_hydro_db_free(db);
+  hd_bem_solver_free(s);
+  for (int k = 0; k < 4; k++) hd_mesh_free(pist[k]);
+  hd_mesh_free(hull);
+  hd_mesh_free(lid);
+  hd_mesh_free(hl);
+  r = run_cli(dir, "bem barge:box --pistons 0.05 --periods 8 -o x");
+  assert_int_equal(r.code, 1);
+  printf("  %s", r.err);
+  assert_non_null(strstr(r.err, "no chamber"));
+  result_free(&r);
+  r = run_cli(dir, "bem barge:owc4 barge:box --pistons 0.05 --periods 8 -o x");
+  assert_int_equal(r.code, 1);
+  printf("  %s", r.err);
+  assert_non_null(strstr(r.err, "--pistons"));
+  result_free(&r);
+}
+
 static void test_bad_input(void **state) {
   (void)state;
   hd_mesh *a = box(10, 10, 4, 5, 0, 0, 0);
@@ -642,6 +713,7 @@ int main(void) {
       cmocka_unit_test(test_mirror_pair),
       cmocka_unit_test(test_wide_spacing),     cmocka_unit_test(test_wamit_two_bodies),
       cmocka_unit_test(test_owc_piston),       cmocka_unit_test(test_cli_two_bodies),
+      cmocka_unit_test(test_cli_pistons),
       cmocka_unit_test(test_bad_input),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
