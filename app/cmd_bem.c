@@ -37,7 +37,8 @@ static void usage(FILE *f) {
           "Radiation (A, B, A(0), A(inf)), hydrostatics and, with --headings, excitation of\n"
           "the hull in MESH (.gdf, .stl or barge:PRESET with PRESET box, owc4 or iti) or in\n"
           "a SCENE's hydro.mesh block, in deep water; writes ROOT.1, ROOT.3 and ROOT.hst\n"
-          "(WAMIT format, ULEN 1) that hydro-info and scenes read, and ROOT.h5 (BEMIO).\n"
+          "(WAMIT format, ULEN 1) that hydro-info and scenes read, the excitation's\n"
+          "Froude-Krylov and scattering parts in ROOT.3fk and ROOT.3sc, and ROOT.h5 (BEMIO).\n"
           "Several meshes are several bodies solved together (modes 1 .. 6N, in order).\n"
           "  --periods    wave periods in s: START:STEP:END or a comma list\n"
           "  --frequencies  or radian frequencies in rad/s, same forms\n"
@@ -114,7 +115,7 @@ typedef struct pool {
   int nw, nh, n6;
   const double *w, *head;
   double *A, *B, *A0, *Ainf;
-  double complex *X;
+  double complex *X, *Xfk;
   pthread_mutex_t lock;
   int next, done, failed;
   int err_rc;
@@ -137,7 +138,8 @@ static void *worker(void *arg) {
     else {
       int j = k - 2;
       rc = hd_bem_solver_solve_bodies(p->s, p->w[j], p->nh, p->head, p->A + nn * j, p->B + nn * j,
-                        p->nh ? p->X + (size_t)p->n6 * p->nh * j : NULL, NULL, NULL, NULL, err, sizeof err);
+                        p->nh ? p->X + (size_t)p->n6 * p->nh * j : NULL,
+                        p->nh ? p->Xfk + (size_t)p->n6 * p->nh * j : NULL, NULL, NULL, err, sizeof err);
     }
     pthread_mutex_lock(&p->lock);
     p->done++;
@@ -366,7 +368,7 @@ int app_cmd_bem(int argc, char **argv) {
   int pist_open[MAX_BODIES] = {0}; /* --pistons: 1 + the opening of body b's piston, 0 the hull */
   hd_bem_solver *solver = NULL;
   double *w = NULL, *A = NULL, *B = NULL, *A0 = NULL, *Ainf = NULL, *C = NULL;
-  double complex *X = NULL;
+  double complex *X = NULL, *Xfk = NULL;
   int rc = APP_EXIT_OK, scene = 0, nb = npath, n6 = 6 * npath, anylid = 0;
   size_t nn = (size_t)n6 * n6;
   double srho = 1025, sg = 9.81, sref[MAX_BODIES][3] = {{0, 0, 0}}, bref[MAX_BODIES][3];
@@ -462,14 +464,15 @@ int app_cmd_bem(int argc, char **argv) {
   Ainf = malloc(sizeof *Ainf * nn);
   C = calloc(nn, sizeof *C);
   X = nh ? malloc(sizeof *X * n6 * (size_t)nh * nw) : NULL;
-  if (!w || !A || !B || !A0 || !Ainf || !C || (nh && !X)) {
+  Xfk = nh ? malloc(sizeof *Xfk * n6 * (size_t)nh * nw) : NULL;
+  if (!w || !A || !B || !A0 || !Ainf || !C || (nh && (!X || !Xfk))) {
     app_report(path, "out of memory");
     rc = APP_EXIT_NUMERIC;
     goto done;
   }
   for (int k = 0; k < nh; k++) head[k] *= M_PI / 180;
   for (int k = 0; k < nw; k++) w[k] = per[k];
-  pool p = {solver, nw, nh, n6, w, head, A, B, A0, Ainf, X, PTHREAD_MUTEX_INITIALIZER, 0, 0, 0, 0, ""};
+  pool p = {solver, nw, nh, n6, w, head, A, B, A0, Ainf, X, Xfk, PTHREAD_MUTEX_INITIALIZER, 0, 0, 0, 0, ""};
   pthread_t *tid = malloc(sizeof *tid * threads);
   int started = 0;
   double t1 = now();
@@ -514,7 +517,7 @@ int app_cmd_bem(int argc, char **argv) {
     for (int i = 0; i < 6; i++)
       for (int j = 0; j < 6; j++) C[(size_t)n6 * (6 * b + i) + 6 * b + j] = hs.C[6 * i + j];
   }
-  hd_bem_table t = {def.rho, def.g, nw, w, A, B, A0, Ainf, nh, head, X, C, digits, nb};
+  hd_bem_table t = {def.rho, def.g, nw, w, A, B, A0, Ainf, nh, head, X, C, digits, Xfk, nb};
   if (hd_bem_write_wamit(root, &t, err, sizeof err)) {
     app_report(root, err);
     rc = APP_EXIT_INPUT;
@@ -528,7 +531,7 @@ int app_cmd_bem(int argc, char **argv) {
     goto done;
   }
   printf("wrote %s.1%s, .hst%s in %.1f s (%.2f s per frequency per thread)\n", root,
-         nh ? ", .3" : "", h5 ? ", .h5" : "", now() - t0, (now() - t1) * threads / (nw + 2));
+         nh ? ", .3, .3fk, .3sc" : "", h5 ? ", .h5" : "", now() - t0, (now() - t1) * threads / (nw + 2));
 done:
   hd_bem_solver_free(solver);
   hd_mesh_free(phull);
@@ -546,6 +549,7 @@ done:
   free(Ainf);
   free(C);
   free(X);
+  free(Xfk);
   (void)scene;
   return rc;
 }

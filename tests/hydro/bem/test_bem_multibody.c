@@ -398,7 +398,7 @@ static void test_wamit_two_bodies(void **state) {
     for (int i = 0; i < 6; i++)
       for (int j = 0; j < 6; j++) C[12 * (6 * bd + i) + 6 * bd + j] = hs.C[6 * i + j];
   }
-  hd_bem_table t = {1025, 9.81, 2, w, A, B, A0, Ainf, 1, head, X, C, 0, 2};
+  hd_bem_table t = {1025, 9.81, 2, w, A, B, A0, Ainf, 1, head, X, C, 0, NULL, 2};
   char root[512], err[512] = "";
   snprintf(root, sizeof root, "%s/test_bem_multibody", HD_BUILD_DIR);
   assert_int_equal(hd_bem_write_wamit(root, &t, err, sizeof err), 0);
@@ -491,6 +491,16 @@ static void test_cli_two_bodies(void **state) {
   assert_true(fabs(db->C[12 * 8 + 10]) < 1e-6 * c33);
   assert_true(db->C[12 * 2 + 8] == 0);
   hd_hydro_db_free(db);
+  /* the Froude-Krylov and scattering parts carry the 12 modes too */
+  char fk[900];
+  snprintf(fk, sizeof fk, "%s.3sc", root);
+  hd_hydro_db *sc = hd_wamit_read(root, 1025, 9.81, 1.0, err, sizeof err);
+  assert_non_null(sc);
+  hd_hydro_db_free(sc);
+  char *txt = slurp(fk);
+  assert_non_null(txt);
+  assert_non_null(strstr(txt, "   12 "));
+  free(txt);
   /* --ref neither once nor once per body */
   snprintf(args, sizeof args, "bem '%s' '%s' --ref 0,0,0 --ref 1,0,0 --ref 2,0,0 --periods 9 -o '%s'",
            ga, gb, root);
