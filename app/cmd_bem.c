@@ -1,7 +1,8 @@
-/* `hydrode bem MESH-or-SCENE --periods LIST [--headings LIST] -o ROOT`: the
+/* `hydrode bem MESH-or-SCENE [MORE ...] --periods LIST [--headings LIST] -o ROOT`: the
  * panel BEM solver over a list of wave periods, frequencies spread over
  * threads, written as WAMIT ROOT.1 / ROOT.3 / ROOT.hst (and ROOT.h5 with
- * --h5) (docs/cli.md, docs/theory/bem.md). */
+ * --h5) (docs/cli.md, docs/theory/bem.md). Several meshes are several bodies
+ * (modes 1 .. 6N). */
 #define _GNU_SOURCE
 
 #include <hydrode/hd_bem.h>
@@ -26,29 +27,33 @@
 
 static void usage(FILE *f) {
   fprintf(f,
-          "usage: hydrode bem MESH-or-SCENE (--periods LIST | --frequencies LIST) -o ROOT\n"
+          "usage: hydrode bem MESH-or-SCENE [MESH-or-SCENE ...] (--periods LIST | --frequencies LIST)\n"
+          "                   -o ROOT\n"
           "                   [--headings LIST]\n"
           "                   [--rho RHO] [--g G] [--ref X,Y,Z] [--panel-size H] [--body NAME]\n"
           "                   [--threads N] [--no-lid] [--no-symmetry] [--digits N] [--h5] [-q]\n"
-          "                   [--depth H]\n"
+          "                   [--depth H] [--pistons D]\n"
           "\n"
           "Radiation (A, B, A(0), A(inf)), hydrostatics and, with --headings, excitation of\n"
           "the hull in MESH (.gdf, .stl or barge:PRESET with PRESET box, owc4 or iti) or in\n"
           "a SCENE's hydro.mesh block, in deep water; writes ROOT.1, ROOT.3 and ROOT.hst\n"
           "(WAMIT format, ULEN 1) that hydro-info and scenes read, the excitation's\n"
           "Froude-Krylov and scattering parts in ROOT.3fk and ROOT.3sc, and ROOT.h5 (BEMIO).\n"
+          "Several meshes are several bodies solved together (modes 1 .. 6N, in order).\n"
           "  --periods    wave periods in s: START:STEP:END or a comma list\n"
           "  --frequencies  or radian frequencies in rad/s, same forms\n"
           "  --headings   wave headings in degrees (direction travelled to), same forms\n"
           "  --rho, --g   water density and gravity (a scene's own, else 1025 and 9.81)\n"
           "  --ref        point the moments are about (m; a scene's hydro reference_point,\n"
-          "               else 0,0,0)\n"
+          "               else 0,0,0); with several bodies once for all or once per body\n"
           "  --panel-size panel size of a barge:PRESET mesh (m, default 1)\n"
           "  --body       the scene body whose mesh is solved (default: the first with one)\n"
           "  --threads    frequencies solved at once (default: the processors online)\n"
           "  --no-lid     no interior lid against irregular frequencies (default: the\n"
           "               barge generator's lid, or the lid panels at z = 0 of a mesh file)\n"
           "  --no-symmetry  solve the full system even when the hull is symmetric\n"
+          "  --pistons D  a barge:PRESET's chambers open to the deck as piston bodies: plates D m\n"
+          "               below still water (e.g. 0.05), bodies 2.. about each chamber's centre\n"
           "  --digits     significant digits written (default 7, as WAMIT's own files)\n"
           "  --h5         also write ROOT.h5 (WEC-Sim BEMIO)\n"
           "  -q           no progress bar\n"
@@ -109,7 +114,7 @@ static double now(void) {
  * count or the order the jobs finish in. */
 typedef struct pool {
   const hd_bem_solver *s;
-  int nw, nh;
+  int nw, nh, n6;
   const double *w, *head;
   double *A, *B, *A0, *Ainf;
   double complex *X, *Xfk;
@@ -127,17 +132,17 @@ static void *worker(void *arg) {
     pthread_mutex_unlock(&p->lock);
     if (k >= p->nw + 2) return NULL;
     char err[1024] = "";
-    double Bx[36];
+    size_t nn = (size_t)p->n6 * p->n6;
     int rc;
     if (k < 2 && !p->A0) rc = 0; /* finite depth: no limits */
-    else if (k == 0) rc = hd_bem_solver_solve(p->s, 0.0, 0, NULL, p->A0, Bx, NULL, NULL, NULL, NULL, err, sizeof err);
+    else if (k == 0) rc = hd_bem_solver_solve_bodies(p->s, 0.0, 0, NULL, p->A0, NULL, NULL, NULL, NULL, NULL, err, sizeof err);
     else if (k == 1)
-      rc = hd_bem_solver_solve(p->s, INFINITY, 0, NULL, p->Ainf, Bx, NULL, NULL, NULL, NULL, err, sizeof err);
+      rc = hd_bem_solver_solve_bodies(p->s, INFINITY, 0, NULL, p->Ainf, NULL, NULL, NULL, NULL, NULL, err, sizeof err);
     else {
       int j = k - 2;
-      rc = hd_bem_solver_solve(p->s, p->w[j], p->nh, p->head, p->A + 36 * j, p->B + 36 * j,
-                        p->nh ? p->X + 6 * (size_t)p->nh * j : NULL,
-                        p->nh ? p->Xfk + 6 * (size_t)p->nh * j : NULL, NULL, NULL, err, sizeof err);
+      rc = hd_bem_solver_solve_bodies(p->s, p->w[j], p->nh, p->head, p->A + nn * j, p->B + nn * j,
+                        p->nh ? p->X + (size_t)p->n6 * p->nh * j : NULL,
+                        p->nh ? p->Xfk + (size_t)p->n6 * p->nh * j : NULL, NULL, NULL, err, sizeof err);
     }
     pthread_mutex_lock(&p->lock);
     p->done++;
@@ -237,10 +242,14 @@ static int load_mesh(const char *path, double h, const char *body, hd_mesh **hul
   return rc;
 }
 
+#define MAX_BODIES 16
+
 int app_cmd_bem(int argc, char **argv) {
-  const char *path = NULL, *root = NULL, *plist = NULL, *flist = NULL, *hlist = NULL, *body = NULL;
+  const char *paths[MAX_BODIES] = {NULL}, *path = NULL, *root = NULL, *plist = NULL, *flist = NULL, *hlist = NULL, *body = NULL;
   hd_bem_def def = hd_bem_default();
-  double h = 1.0, rho = NAN, g = NAN, ref[3] = {NAN, NAN, NAN};
+  double h = 1.0, rho = NAN, g = NAN, ref[3] = {NAN, NAN, NAN}, refs[MAX_BODIES][3];
+  int npath = 0, nref = 0;
+  double pdepth = 0; /* --pistons: chamber pistons this deep (m), 0 none */
   int threads = (int)sysconf(_SC_NPROCESSORS_ONLN), digits = 7, h5 = 0, quiet = 0;
   if (threads < 1) threads = 1;
   for (int i = 1; i < argc; i++) {
@@ -257,7 +266,7 @@ int app_cmd_bem(int argc, char **argv) {
                 !strcmp(a, "--headings") ||
                 !strcmp(a, "--rho") || !strcmp(a, "--g") || !strcmp(a, "--ref") ||
                 !strcmp(a, "--panel-size") || !strcmp(a, "--threads") || !strcmp(a, "--digits") ||
-                !strcmp(a, "--body") || !strcmp(a, "--depth");
+                !strcmp(a, "--body") || !strcmp(a, "--depth") || !strcmp(a, "--pistons");
     if (takes && !v) {
       fprintf(stderr, "hydrode: bem: %s needs a value\n", a);
       return APP_EXIT_INPUT;
@@ -272,6 +281,7 @@ int app_cmd_bem(int argc, char **argv) {
     else if (!strcmp(a, "--g")) g = strtod(v, &e);
     else if (!strcmp(a, "--panel-size")) h = strtod(v, &e);
     else if (!strcmp(a, "--depth")) def.depth = strtod(v, &e);
+    else if (!strcmp(a, "--pistons")) pdepth = strtod(v, &e);
     else if (!strcmp(a, "--threads") || !strcmp(a, "--digits")) {
       long n = strtol(v, &e, 10);
       if (!*e && (n < 1 || n > (a[2] == 't' ? 256 : 17))) {
@@ -286,15 +296,22 @@ int app_cmd_bem(int argc, char **argv) {
         fprintf(stderr, "hydrode: bem: --ref: '%s' is not X,Y,Z\n", v);
         return APP_EXIT_INPUT;
       }
+      if (nref == MAX_BODIES) {
+        fprintf(stderr, "hydrode: bem: --ref: more than %d given\n", MAX_BODIES);
+        return APP_EXIT_INPUT;
+      }
+      for (int c = 0; c < 3; c++) refs[nref][c] = ref[c];
+      nref++;
     } else if (a[0] == '-') {
       fprintf(stderr, "hydrode: bem: unknown option '%s'\n", a);
       usage(stderr);
       return APP_EXIT_INPUT;
-    } else if (!path) {
-      path = a;
+    } else if (npath < MAX_BODIES) {
+      paths[npath++] = a;
+      path = paths[0];
       continue;
     } else {
-      fprintf(stderr, "hydrode: bem: unexpected argument '%s'\n", a);
+      fprintf(stderr, "hydrode: bem: unexpected argument '%s' (at most %d bodies)\n", a, MAX_BODIES);
       return APP_EXIT_INPUT;
     }
     if (e && *e) {
@@ -302,6 +319,16 @@ int app_cmd_bem(int argc, char **argv) {
       return APP_EXIT_INPUT;
     }
     i++;
+  }
+  if (pdepth != 0 && (npath != 1 || strncmp(paths[0], "barge:", 6) || nref > 1 || !(pdepth > 0))) {
+    fprintf(stderr, "hydrode: bem: --pistons needs one barge:PRESET mesh, a depth > 0 and at most "
+                    "one --ref (the hull's)\n");
+    return APP_EXIT_INPUT;
+  }
+  if (nref > 1 && nref != npath) {
+    fprintf(stderr, "hydrode: bem: --ref: given %d times for %d bodies (once for all, or once per "
+                    "body)\n", nref, npath);
+    return APP_EXIT_INPUT;
   }
   if (!path || !root || !plist == !flist) {
     fprintf(stderr, "hydrode: bem: MESH, -o and one of --periods and --frequencies are required\n");
@@ -339,28 +366,77 @@ int app_cmd_bem(int argc, char **argv) {
     return APP_EXIT_INPUT;
   }
   char err[1024] = "";
-  hd_mesh *hull = NULL, *lid = NULL, *both = NULL;
+  hd_mesh *hull[MAX_BODIES] = {NULL}, *lid[MAX_BODIES] = {NULL}, *both[MAX_BODIES] = {NULL};
+  const hd_mesh *solve_mesh[MAX_BODIES];
+  hd_mesh *phull = NULL;           /* --pistons: the hull's wetted surface without the plates */
+  int pist_open[MAX_BODIES] = {0}; /* --pistons: 1 + the opening of body b's piston, 0 the hull */
   hd_bem_solver *solver = NULL;
-  double *w = NULL, *A = NULL, *B = NULL;
+  double *w = NULL, *A = NULL, *B = NULL, *A0 = NULL, *Ainf = NULL, *C = NULL;
   double complex *X = NULL, *Xfk = NULL;
-  int rc = APP_EXIT_OK, scene = 0;
-  double srho = 1025, sg = 9.81, sref[3] = {0, 0, 0};
-  if (load_mesh(path, h, body, &hull, &lid, &srho, &sg, sref, &scene, err, sizeof err)) {
-    app_report(path, err);
-    rc = APP_EXIT_INPUT;
-    goto done;
+  int rc = APP_EXIT_OK, scene = 0, nb = npath, n6 = 6 * npath, anylid = 0;
+  size_t nn = (size_t)n6 * n6;
+  double srho = 1025, sg = 9.81, sref[MAX_BODIES][3] = {{0, 0, 0}}, bref[MAX_BODIES][3];
+  for (int b = 0; b < nb; b++) {
+    double brho = 1025, bg = 9.81;
+    if (load_mesh(paths[b], h, body, &hull[b], &lid[b], &brho, &bg, sref[b], &scene, err, sizeof err)) {
+      app_report(paths[b], err);
+      rc = APP_EXIT_INPUT;
+      goto done;
+    }
+    if (b == 0 || scene) srho = brho, sg = bg;
+    anylid |= lid[b] != NULL;
+  }
+  /* --pistons: the chambers' water columns as bodies 2 .. 1 + n, each
+   * about its chamber's centre at z = 0; the hull's hydrostatics stay the
+   * open barge's (its waterplane without the chambers). */
+  if (pdepth > 0) {
+    hd_barge_def bd;
+    hd_barge_preset(paths[0] + 6, &bd);
+    bd.panel_size = h;
+    hd_mesh *pm[HD_BARGE_MAX_OPENINGS] = {NULL};
+    int np = 0, prc = hd_bem_owc_pistons(&bd, pdepth, &phull, pm, &np, err, sizeof err);
+    if (!prc && 1 + np > MAX_BODIES) {
+      snprintf(err, sizeof err, "%d chambers: more than %d bodies", np, MAX_BODIES);
+      prc = HD_EINVAL;
+    }
+    if (prc) {
+      for (int k = 0; k < np; k++) hd_mesh_free(pm[k]);
+      app_report(paths[0], err);
+      rc = APP_EXIT_INPUT;
+      goto done;
+    }
+    for (int k = 0, o = 0; k < np; k++, o++) {
+      while (bd.open[o].cap_depth > 0) o++; /* capped openings have no piston */
+      hull[1 + k] = pm[k];
+      pist_open[1 + k] = 1 + o;
+      sref[1 + k][0] = bd.open[o].center[0];
+      sref[1 + k][1] = bd.open[o].center[1];
+      sref[1 + k][2] = 0;
+      paths[1 + k] = paths[0];
+    }
+    nb = 1 + np;
+    n6 = 6 * nb;
+    nn = (size_t)n6 * n6;
   }
   def.rho = isnan(rho) ? srho : rho;
   def.g = isnan(g) ? sg : g;
-  for (int c = 0; c < 3; c++) def.ref[c] = isnan(ref[0]) ? sref[c] : ref[c];
+  for (int b = 0; b < nb; b++)
+    for (int c = 0; c < 3; c++)
+      bref[b][c] = nref == 0 || pist_open[b] ? sref[b][c] : refs[nref > 1 ? b : 0][c];
+  for (int c = 0; c < 3; c++) def.ref[c] = bref[0][c];
   /* The lid joins the hull in the solver's copy only; hydrostatics use the hull. */
-  if (lid && def.lid && !(both = hd_mesh_merge(hull, lid))) {
-    app_report(path, "out of memory");
-    rc = APP_EXIT_NUMERIC;
-    goto done;
+  for (int b = 0; b < nb; b++) {
+    const hd_mesh *sh = b == 0 && phull ? phull : hull[b];
+    if (lid[b] && def.lid && !(both[b] = hd_mesh_merge(sh, lid[b]))) {
+      app_report(paths[b], "out of memory");
+      rc = APP_EXIT_NUMERIC;
+      goto done;
+    }
+    solve_mesh[b] = both[b] ? both[b] : sh;
   }
   double t0 = now();
-  if ((rc = hd_bem_solver_create(both ? both : hull, &def, &solver, err, sizeof err))) {
+  if ((rc = hd_bem_solver_create_bodies(solve_mesh, nb, &def, (const double(*)[3])bref, &solver,
+                                        err, sizeof err))) {
     app_report(path, err);
     rc = rc == HD_ENOMEM ? APP_EXIT_NUMERIC : APP_EXIT_INPUT;
     goto done;
@@ -373,9 +449,11 @@ int app_cmd_bem(int argc, char **argv) {
   single_threaded_blas();
   double est = hd_bem_solver_estimate(solver, nh);
   double mem = (double)info.bytes_shared + (double)threads * info.bytes_per_solve;
-  printf("hydrode bem: %s: %d wetted panels, %d lid panels%s, symmetry %s%s%s: %d system%s of %d "
+  char what[64] = "";
+  if (nb > 1) snprintf(what, sizeof what, " (%d bodies%s)", nb, phull ? ": hull and chamber pistons" : "");
+  printf("hydrode bem: %s%s: %d wetted panels, %d lid panels%s, symmetry %s%s%s: %d system%s of %d "
          "unknowns\n",
-         path, info.npanel, info.nlid, lid && !def.lid ? " (lid off)" : "",
+         path, what, info.npanel, info.nlid, anylid && !def.lid ? " (lid off)" : "",
          info.symmetry ? "" : "none", info.symmetry & HD_BEM_SYM_X ? "x = 0 " : "",
          info.symmetry & HD_BEM_SYM_Y ? "y = 0" : "", info.nsystem, info.nsystem > 1 ? "s" : "",
          info.nunknown);
@@ -386,19 +464,21 @@ int app_cmd_bem(int argc, char **argv) {
          est * (nw + nlim) / threads, mem / 1048576.0, t_setup);
   fflush(stdout);
   w = malloc(sizeof *w * nw);
-  A = malloc(sizeof *A * 36 * nw);
-  B = malloc(sizeof *B * 36 * nw);
-  X = nh ? malloc(sizeof *X * 6 * (size_t)nh * nw) : NULL;
-  Xfk = nh ? malloc(sizeof *Xfk * 6 * (size_t)nh * nw) : NULL;
-  double A0[36], Ainf[36];
-  if (!w || !A || !B || (nh && (!X || !Xfk))) {
+  A = malloc(sizeof *A * nn * nw);
+  B = malloc(sizeof *B * nn * nw);
+  A0 = malloc(sizeof *A0 * nn);
+  Ainf = malloc(sizeof *Ainf * nn);
+  C = calloc(nn, sizeof *C);
+  X = nh ? malloc(sizeof *X * n6 * (size_t)nh * nw) : NULL;
+  Xfk = nh ? malloc(sizeof *Xfk * n6 * (size_t)nh * nw) : NULL;
+  if (!w || !A || !B || !A0 || !Ainf || !C || (nh && (!X || !Xfk))) {
     app_report(path, "out of memory");
     rc = APP_EXIT_NUMERIC;
     goto done;
   }
   for (int k = 0; k < nh; k++) head[k] *= M_PI / 180;
   for (int k = 0; k < nw; k++) w[k] = per[k];
-  pool p = {solver, nw, nh, w, head, A, B, deep ? A0 : NULL, deep ? Ainf : NULL, X, Xfk,
+  pool p = {solver, nw, nh, n6, w, head, A, B, deep ? A0 : NULL, deep ? Ainf : NULL, X, Xfk,
             PTHREAD_MUTEX_INITIALIZER, 0, 0, 0, 0, ""};
   pthread_t *tid = malloc(sizeof *tid * threads);
   int started = 0;
@@ -424,11 +504,28 @@ int app_cmd_bem(int argc, char **argv) {
     rc = p.err_rc == HD_ENUMERIC ? APP_EXIT_NUMERIC : APP_EXIT_INPUT;
     goto done;
   }
-  hd_mesh_hydrostatics hs;
+  /* Each body's buoyancy restoring about its own reference point, on the
+   * diagonal block (bodies are not coupled hydrostatically). */
   const double zero[3] = {0, 0, 0};
-  hd_mesh_hydrostatics_compute(hull, def.rho, def.g, def.ref, 0.0, zero, &hs);
-  hd_bem_table t = {def.rho, def.g, nw, w, A, B, deep ? A0 : NULL, deep ? Ainf : NULL, nh, head, X,
-                    hs.C, digits, Xfk};
+  hd_barge_def pd;
+  if (phull) hd_barge_preset(paths[0] + 6, &pd);
+  for (int b = 0; b < nb; b++) {
+    hd_mesh_hydrostatics hs;
+    if (pist_open[b]) { /* the chamber's own waterplane, about its centre */
+      const hd_barge_opening *o = &pd.open[pist_open[b] - 1];
+      double S = o->size[0] * o->size[1], rg = def.rho * def.g;
+      memset(hs.C, 0, sizeof hs.C);
+      hs.C[14] = rg * S;
+      hs.C[21] = rg * S * o->size[1] * o->size[1] / 12;
+      hs.C[28] = rg * S * o->size[0] * o->size[0] / 12;
+    } else {
+      hd_mesh_hydrostatics_compute(hull[b], def.rho, def.g, bref[b], 0.0, zero, &hs);
+    }
+    for (int i = 0; i < 6; i++)
+      for (int j = 0; j < 6; j++) C[(size_t)n6 * (6 * b + i) + 6 * b + j] = hs.C[6 * i + j];
+  }
+  hd_bem_table t = {def.rho, def.g, nw,   w,  A,      B,   deep ? A0 : NULL, deep ? Ainf : NULL,
+                    nh,     head,  X,  C,  digits, Xfk, nb};
   if (hd_bem_write_wamit(root, &t, err, sizeof err)) {
     app_report(root, err);
     rc = APP_EXIT_INPUT;
@@ -445,14 +542,20 @@ int app_cmd_bem(int argc, char **argv) {
          nh ? ", .3, .3fk, .3sc" : "", h5 ? ", .h5" : "", now() - t0, (now() - t1) * threads / (nw + nlim));
 done:
   hd_bem_solver_free(solver);
-  hd_mesh_free(hull);
-  hd_mesh_free(lid);
-  hd_mesh_free(both);
+  hd_mesh_free(phull);
+  for (int b = 0; b < nb; b++) {
+    hd_mesh_free(hull[b]);
+    hd_mesh_free(lid[b]);
+    hd_mesh_free(both[b]);
+  }
   free(per);
   free(head);
   free(w);
   free(A);
   free(B);
+  free(A0);
+  free(Ainf);
+  free(C);
   free(X);
   free(Xfk);
   (void)scene;

@@ -8,7 +8,9 @@
  * on one representative panel per orbit with each source panel's images
  * summed with the signs chi(s, r) (docs/theory/bem.md); a panel that is its
  * own image under r (r in its stabiliser) carries no part of a parity odd
- * under r. */
+ * under r. With several bodies only the panels count, not which body they
+ * belong to: a plane may map one body onto another (the radiation right-hand
+ * side of a DOF has no parity of its own, and is projected like any other). */
 #include <hydrode/hd_error.h>
 
 #include "hydro/bem/bem_solver.h"

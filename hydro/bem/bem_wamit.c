@@ -22,9 +22,9 @@ static int open_fail(const char *path, char *err, size_t errlen) {
  * (forces 1-3, moments 4-6). */
 #define ROUNDOFF 1e-10
 
-static double matrix_entry(const double *M, int i, int j) {
-  double v = M[6 * i + j];
-  return fabs(v) <= ROUNDOFF * sqrt(fabs(M[7 * i] * M[7 * j])) ? 0.0 : v;
+static double matrix_entry(const double *M, int n, int i, int j) {
+  double v = M[n * i + j];
+  return fabs(v) <= ROUNDOFF * sqrt(fabs(M[(n + 1) * i] * M[(n + 1) * j])) ? 0.0 : v;
 }
 
 /* ROOT + ext in the .3 format: X - Xm (Xm may be NULL) per unit amplitude. */
@@ -35,18 +35,19 @@ static int write_excitation(const char *root, const char *ext, const hd_bem_tabl
   snprintf(path, sizeof path, "%s%s", root, ext);
   FILE *f = fopen(path, "w");
   if (!f) return open_fail(path, err, errlen);
-  size_t per_w = (size_t)t->nhead * 6;
+  int n = 6 * (t->nbody > 1 ? t->nbody : 1); /* modes */
+  size_t per_w = (size_t)t->nhead * n;
   for (int k = 0; k < t->nw; k++) {
     double per = 2 * M_PI / t->w[k], big[2] = {0, 0};
     for (size_t q = 0; q < per_w; q++) {
       double complex v = X[k * per_w + q] - (Xm ? Xm[k * per_w + q] : 0);
-      big[(q % 6) / 3] = fmax(big[(q % 6) / 3], cabs(v));
+      big[(q % n) % 6 / 3] = fmax(big[(q % n) % 6 / 3], cabs(v));
     }
     for (int h = 0; h < t->nhead; h++)
-      for (int i = 0; i < 6; i++) {
-        size_t at = k * per_w + 6 * (size_t)h + i;
+      for (int i = 0; i < n; i++) {
+        size_t at = k * per_w + (size_t)n * h + i;
         double complex v = X[at] - (Xm ? Xm[at] : 0);
-        double re = creal(v), im = cimag(v), tiny = ROUNDOFF * big[i / 3];
+        double re = creal(v), im = cimag(v), tiny = ROUNDOFF * big[i % 6 / 3];
         double complex x = ((fabs(re) <= tiny ? 0.0 : re) + I * (fabs(im) <= tiny ? 0.0 : im)) /
                            (t->rho * t->g);
         fprintf(f, "%20.12e %20.12e %5d %.*e %.*e %.*e %.*e\n", per, t->head[h] * 180 / M_PI,
@@ -68,6 +69,7 @@ int hd_bem_write_wamit(const char *root, const hd_bem_table *t, char *err, size_
       if (err && errlen) snprintf(err, errlen, "hd_bem_write_wamit: frequency %d is %g", k + 1, t->w[k]);
       return HD_EINVAL;
     }
+  int n = 6 * (t->nbody > 1 ? t->nbody : 1); /* modes */
   int pr = (t->digits >= 1 && t->digits <= 17 ? t->digits : 13) - 1; /* %e precision */
   char path[4096];
   snprintf(path, sizeof path, "%s.1", root);
@@ -77,27 +79,28 @@ int hd_bem_write_wamit(const char *root, const hd_bem_table *t, char *err, size_
   const double *lim[2] = {t->A0, t->Ainf};
   for (int l = 0; l < 2; l++) {
     if (!lim[l]) continue;
-    for (int i = 0; i < 6; i++)
-      for (int j = 0; j < 6; j++)
+    for (int i = 0; i < n; i++)
+      for (int j = 0; j < n; j++)
         fprintf(f, "%14.6e %5d %5d %.*e\n", l == 0 ? -1.0 : 0.0, i + 1, j + 1, pr,
-                matrix_entry(lim[l], i, j) / t->rho);
+                matrix_entry(lim[l], n, i, j) / t->rho);
   }
   for (int k = 0; k < t->nw; k++) {
     double per = 2 * M_PI / t->w[k];
-    for (int i = 0; i < 6; i++)
-      for (int j = 0; j < 6; j++)
+    for (int i = 0; i < n; i++)
+      for (int j = 0; j < n; j++)
         fprintf(f, "%20.12e %5d %5d %.*e %.*e\n", per, i + 1, j + 1, pr,
-                matrix_entry(t->A + 36 * k, i, j) / t->rho, pr,
-                matrix_entry(t->B + 36 * k, i, j) / (t->rho * t->w[k]));
+                matrix_entry(t->A + (size_t)n * n * k, n, i, j) / t->rho, pr,
+                matrix_entry(t->B + (size_t)n * n * k, n, i, j) / (t->rho * t->w[k]));
   }
   if (fclose(f) != 0) return open_fail(path, err, errlen);
   if (t->C) {
     snprintf(path, sizeof path, "%s.hst", root);
     f = fopen(path, "w");
     if (!f) return open_fail(path, err, errlen);
-    for (int i = 0; i < 6; i++)
-      for (int j = 0; j < 6; j++)
-        fprintf(f, "%5d %5d %.*e\n", i + 1, j + 1, pr, matrix_entry(t->C, i, j) / (t->rho * t->g));
+    for (int i = 0; i < n; i++)
+      for (int j = 0; j < n; j++)
+        if (i / 6 == j / 6) /* each body's own block */
+          fprintf(f, "%5d %5d %.*e\n", i + 1, j + 1, pr, matrix_entry(t->C, n, i, j) / (t->rho * t->g));
     if (fclose(f) != 0) return open_fail(path, err, errlen);
   }
   if (t->nhead == 0) return HD_OK;
