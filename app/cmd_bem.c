@@ -524,8 +524,8 @@ int app_cmd_bem(int argc, char **argv) {
     for (int i = 0; i < 6; i++)
       for (int j = 0; j < 6; j++) C[(size_t)n6 * (6 * b + i) + 6 * b + j] = hs.C[6 * i + j];
   }
-  hd_bem_table t = {def.rho, def.g, nw,   w,  A,      B,   deep ? A0 : NULL, deep ? Ainf : NULL,
-                    nh,     head,  X,  C,  digits, Xfk, nb};
+  hd_bem_table t = {def.rho, def.g, nw, w, A, B, deep ? A0 : NULL, deep ? Ainf : NULL,
+                    nh, head, X, C, digits, Xfk, nb};
   if (hd_bem_write_wamit(root, &t, err, sizeof err)) {
     app_report(root, err);
     rc = APP_EXIT_INPUT;
