@@ -204,34 +204,25 @@ static void test_scene(void **st) {
   hd_hydro_db_free(db);
 }
 
+/* Bad command lines: exit 1 and a message naming what is wrong (NULL: any). */
 static void test_bad(void **st) {
   (void)st;
-  cli_result r = run_cli(dir, "bem barge:box --periods 8:x:16 -o x");
-  assert_int_equal(r.code, 1);
-  assert_non_null(strstr(r.err, "--periods"));
-  result_free(&r);
-  r = run_cli(dir, "bem barge:nope --periods 8 -o x");
-  assert_int_equal(r.code, 1);
-  assert_non_null(strstr(r.err, "unknown barge preset"));
-  result_free(&r);
-  r = run_cli(dir, "bem barge:box --periods -3 -o x");
-  assert_int_equal(r.code, 1);
-  result_free(&r);
-  r = run_cli(dir, "bem barge:box --periods 8");
-  assert_int_equal(r.code, 1);
-  assert_non_null(strstr(r.err, "required"));
-  result_free(&r);
-  r = run_cli(dir, "bem barge:box --periods 8,10,8 -o x");
-  assert_int_equal(r.code, 1);
-  assert_non_null(strstr(r.err, "listed twice"));
-  result_free(&r);
-  r = run_cli(dir, "bem barge:box --periods 8 --frequencies 1 -o x");
-  assert_int_equal(r.code, 1);
-  result_free(&r);
-  r = run_cli(dir, "bem barge:box --periods 8 --threads 0 -o x");
-  assert_int_equal(r.code, 1);
-  assert_non_null(strstr(r.err, "--threads"));
-  result_free(&r);
+  static const char *const cases[][2] = {
+      {"bem barge:box --periods 8:x:16 -o x", "--periods"},
+      {"bem barge:nope --periods 8 -o x", "unknown barge preset"},
+      {"bem barge:box --periods -3 -o x", NULL},
+      {"bem barge:box --periods 8", "required"},
+      {"bem barge:box --periods 8,10,8 -o x", "listed twice"},
+      {"bem barge:box --periods 8 --frequencies 1 -o x", NULL},
+      {"bem barge:box --periods 8 --threads 0 -o x", "--threads"},
+  };
+  for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+    cli_result r = run_cli(dir, cases[k][0]);
+    printf("  %s -> %d: %s", cases[k][0], r.code, r.err);
+    assert_int_equal(r.code, 1);
+    if (cases[k][1]) assert_non_null(strstr(r.err, cases[k][1]));
+    result_free(&r);
+  }
 }
 
 int main(void) {
