@@ -123,6 +123,7 @@ add_executable(hydrode_cli
   app/main.c
   app/cmd_run.c
   app/progress.c
+  app/parse.c
   app/decay.c
   app/cmd_decay.c
   app/cmd_hydro_info.c

@@ -25,6 +25,15 @@ typedef struct app_args {
  * message already names the scene file (loader messages do). */
 void app_report(const char *scene, const char *msg);
 
+/* app/parse.c. A whole-string finite number: 1, or 0 (v unspecified). */
+int app_parse_number(const char *s, double *v);
+/* "start:step:end" (end included to within step/1000, step > 0) or "a,b,c"
+ * into out[cap]: the count, or -1 on a malformed or too long list. Signs
+ * are the caller's to check. */
+int app_parse_list(const char *text, double *out, int cap);
+/* 1 when path names a mesh file (.gdf or .stl, any case) rather than a scene. */
+int app_is_mesh_file(const char *path);
+
 /* `hydrode run`: returns an APP_EXIT_* code. */
 int app_run(const app_args *a);
 

@@ -20,6 +20,7 @@
 #include <unistd.h>
 
 #include "app/cli.h"
+#include "app/progress.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -61,37 +62,14 @@ static void usage(FILE *f) {
           "               A(0), A(inf) (not available there)\n");
 }
 
-/* START:STEP:END (END included to within STEP/1000) or a,b,c; -1 on bad text. */
+/* An app_parse_list list in a new array (*out, caller frees); -1 on bad text. */
+#define LIST_MAX 100000
 static int parse_list(const char *s, double **out) {
-  char *e;
-  double a = strtod(s, &e);
-  if (e == s) return -1;
-  if (*e == ':') {
-    const char *s2 = e + 1;
-    double st = strtod(s2, &e);
-    if (e == s2 || *e != ':' || !(st > 0)) return -1;
-    const char *s3 = e + 1;
-    double b = strtod(s3, &e);
-    if (e == s3 || *e || b < a) return -1;
-    int n = (int)floor((b - a) / st + 1e-3) + 1;
-    if (n > 100000) return -1;
-    *out = malloc(sizeof **out * n);
-    if (!*out) return -1;
-    for (int k = 0; k < n; k++) (*out)[k] = a + k * st;
-    return n;
-  }
-  int n = 1;
-  for (const char *c = s; *c; c++) n += *c == ',';
-  *out = malloc(sizeof **out * n);
-  if (!*out) return -1;
-  const char *p = s;
-  for (int k = 0; k < n; k++) {
-    (*out)[k] = strtod(p, &e);
-    if (e == p || (k < n - 1 && *e != ',') || (k == n - 1 && *e)) {
-      free(*out);
-      return -1;
-    }
-    p = e + 1;
+  *out = malloc(sizeof **out * LIST_MAX);
+  int n = *out ? app_parse_list(s, *out, LIST_MAX) : -1;
+  if (n < 0) {
+    free(*out);
+    *out = NULL;
   }
   return n;
 }
@@ -101,11 +79,6 @@ static int cmp_double(const void *a, const void *b) {
   return (x > y) - (x < y);
 }
 
-static double now(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
 
 /* ---- the frequencies, spread over threads ---------------------------------- */
 
@@ -160,7 +133,7 @@ static void bar(int done, int total, double t0, double est) {
   int n = total > 0 ? 30 * done / total : 30;
   for (int i = 0; i < 30; i++) b[i] = i < n ? '#' : ' ';
   b[30] = '\0';
-  double el = now() - t0;
+  double el = app_wall_now() - t0;
   double left = done > 2 ? el * (total - done) / done : est - el;
   fprintf(stderr, "\r[%s] %d/%d frequencies, %.0f s elapsed, ~%.0f s left\033[K", b, done, total, el,
           left > 0 ? left : 0);
@@ -175,11 +148,6 @@ static void single_threaded_blas(void) {
 }
 
 /* ---- the mesh -------------------------------------------------------------- */
-
-static int ends_with(const char *s, const char *suf) {
-  size_t n = strlen(s), k = strlen(suf);
-  return n >= k && strcasecmp(s + n - k, suf) == 0;
-}
 
 static hd_mesh *copy_mesh(const hd_mesh *m) {
   hd_mesh *empty = hd_mesh_alloc(0, 0);
@@ -204,7 +172,7 @@ static int load_mesh(const char *path, double h, const char *body, hd_mesh **hul
     if (!(*lid = hd_barge_lid(&d, err, errlen))) return -1;
     return 0;
   }
-  if (!ends_with(path, ".yaml") && !ends_with(path, ".yml")) {
+  if (app_is_mesh_file(path)) {
     /* A mesh file may carry its lid panels (all vertices at z = 0), as
      * WAMIT's do: they go to the solver only, and the hull is re-oriented
      * alone (the lid's edges would join it where it meets the waterline). */
@@ -434,14 +402,14 @@ int app_cmd_bem(int argc, char **argv) {
     }
     solve_mesh[b] = both[b] ? both[b] : sh;
   }
-  double t0 = now();
+  double t0 = app_wall_now();
   if ((rc = hd_bem_solver_create_bodies(solve_mesh, nb, &def, (const double(*)[3])bref, &solver,
                                         err, sizeof err))) {
     app_report(path, err);
     rc = rc == HD_ENOMEM ? APP_EXIT_NUMERIC : APP_EXIT_INPUT;
     goto done;
   }
-  double t_setup = now() - t0;
+  double t_setup = app_wall_now() - t0;
   hd_bem_info info;
   hd_bem_solver_info(solver, nh, &info);
   int deep = !(def.depth > 0 && isfinite(def.depth)), nlim = deep ? 2 : 0; /* A(0), A(inf) */
@@ -482,7 +450,7 @@ int app_cmd_bem(int argc, char **argv) {
             PTHREAD_MUTEX_INITIALIZER, 0, 0, 0, 0, ""};
   pthread_t *tid = malloc(sizeof *tid * threads);
   int started = 0;
-  double t1 = now();
+  double t1 = app_wall_now();
   for (int k = 0; tid && k < threads; k++) started += pthread_create(&tid[started], NULL, worker, &p) == 0;
   if (started == 0) worker(&p);
   int tty = isatty(2) && !quiet;
@@ -539,7 +507,7 @@ int app_cmd_bem(int argc, char **argv) {
     goto done;
   }
   printf("wrote %s.1%s, .hst%s in %.1f s (%.2f s per frequency per thread)\n", root,
-         nh ? ", .3, .3fk, .3sc" : "", h5 ? ", .h5" : "", now() - t0, (now() - t1) * threads / (nw + nlim));
+         nh ? ", .3, .3fk, .3sc" : "", h5 ? ", .h5" : "", app_wall_now() - t0, (app_wall_now() - t1) * threads / (nw + nlim));
 done:
   hd_bem_solver_free(solver);
   hd_mesh_free(phull);

@@ -106,13 +106,6 @@ static int split(char *line, char ***fields, int *cap) {
   return n;
 }
 
-static int parse_double(const char *s, double *v) {
-  char *end;
-  errno = 0;
-  *v = strtod(s, &end);
-  return end != s && *end == '\0' && errno != ERANGE && isfinite(*v);
-}
-
 static int push(series *s, double t, double x) {
   if (s->n == s->cap) {
     int nc = s->cap ? 2 * s->cap : 1024;
@@ -211,9 +204,9 @@ static int read_series(const char *file, const char *channel, double t_start, se
       break;
     }
     double t, x;
-    if (!parse_double(fields[0], &t) || !parse_double(fields[col], &x)) {
+    if (!app_parse_number(fields[0], &t) || !app_parse_number(fields[col], &x)) {
       code = report(file, "line %ld: bad number '%s'", lineno,
-                    parse_double(fields[0], &t) ? fields[col] : fields[0]);
+                    app_parse_number(fields[0], &t) ? fields[col] : fields[0]);
       break;
     }
     if (t < t_start)
@@ -290,7 +283,7 @@ static int parse_args(int argc, char **argv, decay_cli *c) {
 static int opt_number(const char *file, const char *name, const char *s, double min, double *v) {
   if (!s)
     return 0;
-  if (!parse_double(s, v)) {
+  if (!app_parse_number(s, v)) {
     report(file, "%s: bad number '%s'", name, s);
     return -1;
   }

@@ -144,9 +144,7 @@ int app_cmd_mesh_info(int argc, char **argv) {
     return APP_EXIT_INPUT;
   }
   char err[1024] = "", check[512] = "";
-  size_t n = strlen(path);
-  int is_mesh = strncmp(path, "barge:", 6) == 0 ||
-                (n > 4 && (strcasecmp(path + n - 4, ".gdf") == 0 || strcasecmp(path + n - 4, ".stl") == 0));
+  int is_mesh = strncmp(path, "barge:", 6) == 0 || app_is_mesh_file(path);
   int rc = APP_EXIT_OK;
   if (is_mesh) {
     hd_mesh *m = NULL;

@@ -40,39 +40,12 @@ static int bad(const char *what, const char *arg) {
   return APP_EXIT_INPUT;
 }
 
-static int parse_num(const char *s, double *v) {
-  char *end;
-  errno = 0;
-  *v = strtod(s, &end);
-  return end != s && *end == '\0' && errno != ERANGE && isfinite(*v);
-}
-
-/* "start:step:end" (end included within step/1000) or "a,b,c". Returns the
- * count, or -1 on a malformed list. */
-static int parse_periods(const char *text, double *out, int cap) {
-  char buf[4096];
-  if (strlen(text) >= sizeof buf) return -1;
-  strcpy(buf, text);
-  if (strchr(buf, ':')) {
-    char *a = buf, *b = strchr(a, ':'), *c;
-    *b++ = '\0';
-    if (!(c = strchr(b, ':'))) return -1;
-    *c++ = '\0';
-    double t0, dt, t1;
-    if (!parse_num(a, &t0) || !parse_num(b, &dt) || !parse_num(c, &t1) || !(t0 > 0) || !(dt > 0) || t1 < t0)
-      return -1;
-    int n = (int)floor((t1 - t0) / dt + 1e-3) + 1;
-    if (n > cap) return -1;
-    for (int k = 0; k < n; k++) out[k] = t0 + k * dt;
-    return n;
-  }
-  int n = 0;
-  for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
-    double v;
-    if (n == cap || !parse_num(tok, &v) || !(v > 0)) return -1;
-    out[n++] = v;
-  }
-  return n > 0 ? n : -1;
+/* A list of periods, all > 0; -1 otherwise. */
+static int positive_list(const char *text, double *out, int cap) {
+  int n = app_parse_list(text, out, cap);
+  for (int k = 0; k < n; k++)
+    if (!(out[k] > 0)) return -1;
+  return n;
 }
 
 typedef struct bar_user {
@@ -166,7 +139,7 @@ int app_cmd_rao(int argc, char **argv) {
       v = argv[++i];
       if (strcmp(a, "--periods") == 0) periods = v;
       else if (strcmp(a, "--heading") == 0) {
-        if (!parse_num(v, &heading)) code = bad("--heading needs degrees, got", v);
+        if (!app_parse_number(v, &heading)) code = bad("--heading needs degrees, got", v);
       } else if (strcmp(a, "--set") == 0) {
         if (!strchr(v, '=')) code = bad("--set needs KEY=VALUE, got", v);
         else sets[nset++] = v;
@@ -188,7 +161,7 @@ int app_cmd_rao(int argc, char **argv) {
     rao_usage(stderr);
     code = APP_EXIT_INPUT;
   }
-  if (code == APP_EXIT_OK && (n = parse_periods(periods, T, MAX_PERIODS)) < 0)
+  if (code == APP_EXIT_OK && (n = positive_list(periods, T, MAX_PERIODS)) < 0)
     code = bad("--periods needs START:STEP:END or a comma list of positive periods, got", periods);
 
   char err[2048] = "", body[HD_NAME_MAX] = "";

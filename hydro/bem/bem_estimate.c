@@ -10,13 +10,7 @@
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
-#include <time.h>
 
-static double now(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
 
 double hd_bem_solver_estimate(const hd_bem_solver *s, int nhead) {
   if (!s || s->nr < 1) return NAN;
@@ -32,7 +26,7 @@ double hd_bem_solver_estimate(const hd_bem_solver *s, int nhead) {
     bem_wave_panel(s, K, s->P[0].c, 0, &s->P[0], &sw, NULL);
     sink += creal(sw);
   }
-  double t0 = now();
+  double t0 = bem_now();
   for (int i = 0; i < nu; i += stride, rows++) {
     const double *x = s->P[s->img[i * ng]].c;
     int xlid = i >= s->nrw;
@@ -43,7 +37,7 @@ double hd_bem_solver_estimate(const hd_bem_solver *s, int nhead) {
         sink += creal(sw) + creal(dw);
       }
   }
-  double t_wave = (now() - t0) * (double)nu / rows;
+  double t_wave = (bem_now() - t0) * (double)nu / rows;
   /* The solves: ng LU of nu unknowns with nc right-hand sides; timed on at
    * most 400 unknowns and scaled by the cube. */
   int m = nu < 400 ? nu : 400;
@@ -61,9 +55,9 @@ double hd_bem_solver_estimate(const hd_bem_solver *s, int nhead) {
       double complex *c = malloc(sizeof *c * (size_t)m * m);
       if (!c) break;
       for (size_t k = 0; k < (size_t)m * m; k++) c[k] = a[k];
-      t0 = now();
+      t0 = bem_now();
       LAPACKE_zgesv(LAPACK_ROW_MAJOR, m, nc, c, m, piv, b, nc);
-      dt = now() - t0;
+      dt = bem_now() - t0;
       free(c);
     }
     double r = (double)nu / m;

@@ -40,7 +40,7 @@ static int fail(char *err, size_t errlen, int rc, const char *fmt, ...) {
   return rc;
 }
 
-static double now(void) {
+double bem_now(void) {
   struct timespec t;
   clock_gettime(CLOCK_MONOTONIC, &t);
   return t.tv_sec + 1e-9 * t.tv_nsec;
@@ -361,7 +361,7 @@ int bem_solve_timed(const hd_bem_solver *s, double omega, int nhead, const doubl
                     double *A, double *B, double complex *X, double complex *X_fk,
                     double complex *X_haskind, double complex *phi, bem_timing *tm, char *err,
                     size_t errlen) {
-  double t_start = now();
+  double t_start = bem_now();
   if (tm) memset(tm, 0, sizeof *tm);
   if (!s) return fail(err, errlen, HD_EINVAL, "NULL solver");
   if (!(omega >= 0)) return fail(err, errlen, HD_EINVAL, "bad omega %g rad/s", omega);
@@ -454,7 +454,7 @@ int bem_solve_timed(const hd_bem_solver *s, double omega, int nhead, const doubl
       double inv = 1.0 / bem_nstab(s, j);
       double complex ws[4] = {0}, wd[4] = {0};
       if (K > 0) {
-        double t0 = tm ? now() : 0;
+        double t0 = tm ? bem_now() : 0;
         for (int r = 0; r < ng; r++) {
           double complex sw, dw = 0;
           bem_wave_panel(s, K, x, xlid, &s->P[s->img[j * ng + r]], &sw, wet ? &dw : NULL);
@@ -464,10 +464,10 @@ int bem_solve_timed(const hd_bem_solver *s, double omega, int nhead, const doubl
             wd[ps] += chi * dw;
           }
         }
-        if (tm) t_wave += now() - t0;
+        if (tm) t_wave += bem_now() - t0;
       } else if (inf) {
         /* phi = 0 on z = 0: the odd image, G = 1/r - 1/r1 = (1/r + 1/r1) - 2/r1. */
-        double t0 = tm ? now() : 0;
+        double t0 = tm ? bem_now() : 0;
         for (int r = 0; r < ng; r++) {
           const bem_panel *p = &s->P[s->img[j * ng + r]];
           double s1, g1[3];
@@ -479,7 +479,7 @@ int bem_solve_timed(const hd_bem_solver *s, double omega, int nhead, const doubl
             wd[ps] -= 2.0 * chi * d1;
           }
         }
-        if (tm) t_rank += now() - t0;
+        if (tm) t_rank += bem_now() - t0;
       }
       for (int ps = 0; ps < ng; ps++) {
         size_t ck = ((size_t)ps * nr + i) * nr + j;
@@ -508,14 +508,14 @@ int bem_solve_timed(const hd_bem_solver *s, double omega, int nhead, const doubl
         for (int j = 0; j < nu; j++) row[j] = i == j;
         for (int k = 0; k < nc; k++) rhs[((size_t)ps * nu + i) * nc + k] = 0;
       }
-  double t_lu = now();
+  double t_lu = bem_now();
   for (int ps = 0; ps < ng; ps++)
     if (LAPACKE_zgesv(LAPACK_ROW_MAJOR, nu, nc, M + nn * ps, nu, piv, rhs + (size_t)ps * nu * nc,
                       nc) != 0) {
       rc = fail(err, errlen, HD_ENUMERIC, "the BEM system is singular at omega %g rad/s", omega);
       goto done;
     }
-  t_lu = now() - t_lu;
+  t_lu = bem_now() - t_lu;
   /* Whole-body potentials from the parity parts: phi(r P) = sum_s chi(s, r) phi_s(P). */
   for (int j = 0; j < nrw; j++)
     for (int r = 0; r < ng; r++) {
@@ -585,7 +585,7 @@ done:
   free(nrm);
   free(piv);
   free(F);
-  if (tm) tm->total = now() - t_start;
+  if (tm) tm->total = bem_now() - t_start;
   return rc;
 }
 

@@ -79,6 +79,9 @@ void hd_bem_lid_panel(const double *v, int nv, const double p[3], double *ilog, 
 void bem_wave_panel(const hd_bem_solver *s, double K, const double x[3], int xlid,
                     const bem_panel *p, double complex *sw, double complex *dw);
 
+/* Seconds on the monotonic clock (the timings below and bem_estimate.c). */
+double bem_now(void);
+
 /* Per-solve time split (s), for bench/: the wave-term assembly, the Rankine
  * part done per solve (only the odd image at omega = INFINITY), the LU
  * solves, and the whole call. */
