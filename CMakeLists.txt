@@ -7,7 +7,11 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-format-truncation)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# GCC warns about snprintf truncation the code handles on purpose; clang has no such warning.
+if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-format-truncation)
+endif()
 
 include(cmake/HydrodeDeps.cmake)
 

@@ -49,6 +49,10 @@
 #include <pthread.h>
 #include <stdatomic.h>
 
+#ifndef CMPLX /* glibc defines it for GCC only */
+#define CMPLX(x, y) __builtin_complex((double)(x), (double)(y))
+#endif
+
 #define RHO_IN 3.0  /* polar table for rho <= RHO_IN */
 #define NR_IN 60    /* intervals in rho */
 #define NT_IN 48    /* intervals in tau, [0, 1] */
@@ -112,11 +116,9 @@ static void table_derivatives(table *t) {
 /* Bicubic Hermite interpolation of both tabulated functions at (u, v) in
  * grid units (u / hu, v / hv), clamped to the table. */
 static inline void table_eval(const table *t, double u, double v, double *f, double *g) {
-  int i = (int)u, j = (int)v;
-  if (i > t->nu - 1) i = t->nu - 1;
-  if (j > t->nv - 1) j = t->nv - 1;
-  if (i < 0) i = 0;
-  if (j < 0) j = 0;
+  /* clamped before the cast: (int) of NaN or of a value beyond int is undefined */
+  int i = u > 0 ? (u < t->nu ? (int)u : t->nu - 1) : 0;
+  int j = v > 0 ? (v < t->nv ? (int)v : t->nv - 1) : 0;
   double s = u - i, r = v - j;
   double s2 = s * s, r2 = r * r;
   /* Hermite basis: value at node 0, slope at 0, value at 1, slope at 1 */
