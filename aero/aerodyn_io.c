@@ -63,7 +63,7 @@ static int number(const char *s, double *v) {
 static FILE *open_or_fail(const char *path, char *err, size_t errlen) {
   FILE *f = path ? fopen(path, "r") : NULL;
   if (!f)
-    snprintf(err, errlen, "%s: cannot open: %s", path ? path : "(no file)", strerror(errno));
+    snprintf(err, errlen, "%s: cannot open: %s", path ? path : "(no file)", hd_strerror(errno, (char[128]){""}, 128));
   return f;
 }
 

@@ -221,7 +221,7 @@ int hd_cp_table_read(const char *path, hd_cp_table *t, char *err, size_t errlen)
   r->errlen = errlen;
   r->f = fopen(path, "r");
   if (!r->f) {
-    snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+    snprintf(err, errlen, "%s: cannot open: %s", path, hd_strerror(errno, (char[128]){""}, 128));
     free(r);
     return HD_EIO;
   }
@@ -318,7 +318,7 @@ int hd_cp_table_write(const char *path, const hd_cp_table *t, const char *turbin
   }
   FILE *f = fopen(path, "w");
   if (!f) {
-    snprintf(err, errlen, "%s: cannot write: %s", path, strerror(errno));
+    snprintf(err, errlen, "%s: cannot write: %s", path, hd_strerror(errno, (char[128]){""}, 128));
     return HD_EIO;
   }
   /* a name holding a section keyword would start a section when read back */

@@ -67,18 +67,18 @@ static int copy_library(const char *src, char *dst, size_t dstlen, char *why, si
   }
   int out = mkstemps(dst, 3);
   if (out < 0) {
-    snprintf(why, whylen, "%s: %s", dst, strerror(errno));
+    snprintf(why, whylen, "%s: %s", dst, hd_strerror(errno, (char[128]){""}, 128));
     dst[0] = '\0';
     return -1;
   }
   FILE *in = fopen(src, "rb");
   int rc = in ? 0 : -1;
-  if (!in) snprintf(why, whylen, "%s: %s", src, strerror(errno));
+  if (!in) snprintf(why, whylen, "%s: %s", src, hd_strerror(errno, (char[128]){""}, 128));
   char buf[65536];
   size_t n;
   while (!rc && (n = fread(buf, 1, sizeof buf, in)) > 0)
     if (write(out, buf, n) != (ssize_t)n) {
-      snprintf(why, whylen, "%s: %s", dst, strerror(errno));
+      snprintf(why, whylen, "%s: %s", dst, hd_strerror(errno, (char[128]){""}, 128));
       rc = -1;
     }
   if (in && ferror(in)) {
@@ -87,7 +87,7 @@ static int copy_library(const char *src, char *dst, size_t dstlen, char *why, si
   }
   if (in) fclose(in);
   if (close(out) && !rc) {
-    snprintf(why, whylen, "%s: %s", dst, strerror(errno));
+    snprintf(why, whylen, "%s: %s", dst, hd_strerror(errno, (char[128]){""}, 128));
     rc = -1;
   }
   if (rc) {

@@ -553,7 +553,7 @@ hd_hydro_db *hd_bemio_read(const char *path, char *err, size_t errlen) {
   }
   FILE *fp = fopen(path, "rb");
   if (!fp) {
-    hd_db_error(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+    hd_db_error(err, errlen, "%s: cannot open: %s", path, hd_strerror(errno, (char[128]){""}, 128));
     return NULL;
   }
   fclose(fp);

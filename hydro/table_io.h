@@ -6,9 +6,12 @@
 
 #include <stddef.h>
 
+#define HD_TABLE_MAX_ROWS 1000000 /* rows a table may have (a 1e6-sample elevation series is 16 MB) */
+
 /* Read a table of exactly `ncol` columns: *data receives nrow * ncol values
- * row by row (malloc'd, the caller frees). 0, or HD_EIO / HD_ESCENE with
- * "FILE:LINE: what" in err. */
+ * row by row (malloc'd, the caller frees); every value finite, lines of any
+ * length, at most HD_TABLE_MAX_ROWS rows. 0, or HD_EIO / HD_ESCENE with
+ * "FILE:LINE[:COL]: what" in err. Reentrant. */
 int hd_table_read(const char *path, int ncol, double **data, int *nrow, char *err, size_t errlen);
 
 #endif

@@ -94,7 +94,7 @@ hd_model *hd_model_load(const char *path, const char *const *overrides, int nove
   }
   FILE *f = fopen(path, "rb");
   if (!f) {
-    set_err(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+    set_err(err, errlen, "%s: cannot open: %s", path, hd_strerror(errno, (char[128]){""}, 128));
     return NULL;
   }
   /* fopen succeeds on a directory and its ftell is file-system dependent. */

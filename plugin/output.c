@@ -144,7 +144,7 @@ static int make_dirs(const char *dir, char *err, size_t errlen) {
     *p = '\0';
     if (mkdir(buf, 0777) != 0 && errno != EEXIST) {
       if (err && errlen)
-        snprintf(err, errlen, "cannot create directory '%s': %s", buf, strerror(errno));
+        snprintf(err, errlen, "cannot create directory '%s': %s", buf, hd_strerror(errno, (char[128]){""}, 128));
       return HD_EIO;
     }
     *p = keep;
@@ -171,7 +171,7 @@ static FILE *open_file(const char *dir, const char *file, const char *ext, char 
   }
   FILE *f = fopen(path, "w");
   if (!f && err && errlen)
-    snprintf(err, errlen, "cannot open '%s' for writing: %s", path, strerror(errno));
+    snprintf(err, errlen, "cannot open '%s' for writing: %s", path, hd_strerror(errno, (char[128]){""}, 128));
   return f;
 }
 

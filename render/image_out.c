@@ -12,7 +12,7 @@
 int rd_png_write(const char *path, const unsigned char *rgb, int width, int height, char *err, size_t errlen) {
   FILE *f = fopen(path, "wb");
   if (!f) {
-    snprintf(err, errlen, "%s: cannot write: %s", path, strerror(errno));
+    snprintf(err, errlen, "%s: cannot write: %s", path, hd_strerror(errno, (char[128]){""}, 128));
     return HD_EIO;
   }
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
@@ -39,7 +39,7 @@ int rd_png_write(const char *path, const unsigned char *rgb, int width, int heig
   png_write_end(png, NULL);
   png_destroy_write_struct(&png, &info);
   if (fclose(f) != 0) {
-    snprintf(err, errlen, "%s: write failed: %s", path, strerror(errno));
+    snprintf(err, errlen, "%s: write failed: %s", path, hd_strerror(errno, (char[128]){""}, 128));
     return HD_EIO;
   }
   return 0;

@@ -64,7 +64,7 @@ static int make_dirs(const char *path, char *err, size_t errlen) {
       char c = *s;
       *s = '\0';
       if (mkdir(buf, 0777) != 0 && errno != EEXIST) {
-        snprintf(err, errlen, "%s: cannot make the directory: %s", buf, strerror(errno));
+        snprintf(err, errlen, "%s: cannot make the directory: %s", buf, hd_strerror(errno, (char[128]){""}, 128));
         return HD_EIO;
       }
       *s = c;

@@ -12,7 +12,7 @@
 #include "render/render_internal.h"
 
 static int io_fail(const char *path, char *err, size_t errlen) {
-  snprintf(err, errlen, "%s: cannot write: %s", path, strerror(errno));
+  snprintf(err, errlen, "%s: cannot write: %s", path, hd_strerror(errno, (char[128]){""}, 128));
   return HD_EIO;
 }
 

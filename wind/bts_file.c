@@ -57,7 +57,7 @@ int hd_bts_read(const char *path, hd_bts **out, char *err, size_t errlen) {
   if (!path || !out) return fail(err, errlen, HD_EINVAL, path ? path : "(null)", "no file or output");
   *out = NULL;
   FILE *f = fopen(path, "rb");
-  if (!f) return fail(err, errlen, HD_EIO, path, strerror(errno));
+  if (!f) return fail(err, errlen, HD_EIO, path, hd_strerror(errno, (char[128]){""}, 128));
   if (fread(h, 1, sizeof h, f) != sizeof h) {
     fclose(f);
     return fail(err, errlen, HD_ESCENE, path, "shorter than the 70-byte TurbSim header");
@@ -185,7 +185,7 @@ int hd_bts_write(const char *path, const hd_bts *h, const double *vel, char *err
     off[c] = (float)(-32768.0 - (double)scl[c] * lo);
   }
   FILE *f = fopen(path, "wb");
-  if (!f) return fail(err, errlen, HD_EIO, path, strerror(errno));
+  if (!f) return fail(err, errlen, HD_EIO, path, hd_strerror(errno, (char[128]){""}, 128));
   const char *desc = h->desc ? h->desc : "";
   size_t dlen = strlen(desc);
   unsigned char hb[BTS_HEADER];

@@ -23,7 +23,7 @@ int hd_hh_read(const char *path, double **rows, int *nrow, char *err, size_t err
   *nrow = 0;
   FILE *f = fopen(path, "r");
   if (!f) {
-    if (err && errlen) snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+    if (err && errlen) snprintf(err, errlen, "%s: cannot open: %s", path, hd_strerror(errno, (char[128]){""}, 128));
     return HD_EIO;
   }
   char line[4096];
@@ -110,7 +110,7 @@ int hd_wind_write_hh(const struct hd_wind *w, double t0, double dt, int nt, cons
   }
   FILE *f = fopen(path, "w");
   if (!f) {
-    if (err && errlen) snprintf(err, errlen, "%s: cannot write: %s", path, strerror(errno));
+    if (err && errlen) snprintf(err, errlen, "%s: cannot write: %s", path, hd_strerror(errno, (char[128]){""}, 128));
     return HD_EIO;
   }
   double z = hd_wind_hub_height(w), alpha = hd_wind_shear_exponent(w);

@@ -25,6 +25,11 @@ enum {
 /* Short description of an HD_E... code ("bad input", ...). Never NULL. */
 const char *hd_error_string(int code);
 
+/* The C library's text for the errno value errnum ("No space left on
+ * device"), written into buf (len bytes) and returned: strerror made
+ * thread-safe (strerror_r). Returns "" when buf is NULL or len 0. */
+const char *hd_strerror(int errnum, char *buf, size_t len);
+
 #ifdef __cplusplus
 }
 #endif

@@ -81,8 +81,17 @@ static void test_bad_tables(void **state) {
            "simulation: {dt: 0.5, duration: 1}\nwaves: {type: elevation, elevation_file: bad.txt}\n%s", BODY);
   assert_null(load(scene, err, sizeof err));
   printf("%s\n", err);
-  assert_non_null(strstr(err, "bad.txt:2: not a number"));
+  assert_non_null(strstr(err, "bad.txt:2:5: not a finite number: 'x'"));
   assert_non_null(strstr(err, "waves.elevation_file"));
+  /* a row longer than the reader's old 4096-byte line buffer is one row, not two */
+  static char wide[6000];
+  snprintf(wide, sizeof wide, "0.0 0.0\n0.5%*s 0.5\n1.0 0.0\n", 5000, "");
+  write_file("wide.txt", wide);
+  snprintf(scene, sizeof scene,
+           "simulation: {dt: 0.5, duration: 1}\nwaves: {type: elevation, elevation_file: wide.txt}\n%s", BODY);
+  hd_model *m = load(scene, err, sizeof err);
+  if (!m) fail_msg("%s", err);
+  hd_model_free(m);
   write_file("uneven.txt", "0 1\n0.5 0\n1.5 1\n");
   snprintf(scene, sizeof scene,
            "simulation: {dt: 0.5, duration: 1}\nwaves: {type: elevation, elevation_file: uneven.txt}\n%s", BODY);
