@@ -6,6 +6,8 @@
 #include "hydro/bemio_h5.h"
 #include "hydro/capytaine_nc.h"
 
+#include <hydrode/hd_limits.h>
+
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -28,9 +30,47 @@ static double *zeros(size_t a, size_t b, size_t c, int *fail) {
   return p;
 }
 
+/* a * b * c + d, SIZE_MAX on overflow */
+static size_t mul_add(size_t a, size_t b, size_t c, size_t d) {
+  if ((b && a > SIZE_MAX / b) || (c && a * b > SIZE_MAX / c) || a * b * c > SIZE_MAX - d)
+    return SIZE_MAX;
+  return a * b * c + d;
+}
+
+size_t hd_hydro_db_bytes(int nbody, int nw, int has_A0, int has_Ainf, int nwx, int nhead, int has_C) {
+  if (nbody <= 0 || nbody > INT32_MAX / 6 || nw < 0 || nwx < 0 || nhead < 0)
+    return SIZE_MAX;
+  size_t n = (size_t)6 * (size_t)nbody, v = 0; /* doubles */
+  v = mul_add((size_t)nw, 2 * n, n, v);
+  v = mul_add((size_t)nw, 1, 1, v);
+  v = mul_add(n, n, (size_t)((has_A0 != 0) + (has_Ainf != 0) + (has_C != 0)), v);
+  if (nwx > 0 && nhead > 0) {
+    v = mul_add((size_t)nwx, (size_t)nhead, 2 * n, v);
+    v = mul_add((size_t)nwx + (size_t)nhead, 1, 1, v);
+  }
+  return v > SIZE_MAX / sizeof(double) ? SIZE_MAX : v * sizeof(double);
+}
+
+int hd_hydro_db_check_size(int nbody, int nw, int has_A0, int has_Ainf, int nwx, int nhead, int has_C,
+                           const char *path, char *err, size_t errlen) {
+  size_t bytes = hd_hydro_db_bytes(nbody, nw, has_A0, has_Ainf, nwx, nhead, has_C);
+  if (bytes <= HD_MAX_ALLOC_BYTES)
+    return 0;
+  char size[32];
+  if (bytes == SIZE_MAX)
+    snprintf(size, sizeof size, "more than %zu bytes", (size_t)SIZE_MAX);
+  else
+    snprintf(size, sizeof size, "%.1f MB", (double)bytes / 1048576.0);
+  hd_db_error(err, errlen,
+              "%s: the database would take %s (%d bodies, %d radiation and %d excitation frequencies, %d "
+              "headings), more than the %.0f MB limit (HD_MAX_ALLOC_BYTES)",
+              path, size, nbody, nw, nwx, nhead, (double)HD_MAX_ALLOC_BYTES / 1048576.0);
+  return -1;
+}
+
 hd_hydro_db *hd_hydro_db_alloc(int nbody, int nw, int has_A0, int has_Ainf, int nwx, int nhead,
                                int has_C) {
-  if (nbody <= 0 || nbody > INT32_MAX / 6 || nw < 0 || nwx < 0 || nhead < 0)
+  if (hd_hydro_db_bytes(nbody, nw, has_A0, has_Ainf, nwx, nhead, has_C) > HD_MAX_ALLOC_BYTES)
     return NULL;
   hd_hydro_db *db = calloc(1, sizeof *db);
   if (!db)

@@ -57,9 +57,20 @@ typedef struct hd_hydro_db {
  * Ainf when has_A0 / has_Ainf, wx/head/X_re/X_im for nwx x nhead excitation
  * values (NULL when either is 0), C when has_C. rho, g and ulen are left 0 for
  * the reader to set. Returns NULL on a negative or non-positive-nbody size,
- * on size overflow, or when memory runs out. Free with hd_hydro_db_free. */
+ * on size overflow, above HD_MAX_ALLOC_BYTES (hd_hydro_db_check_size says
+ * so with a message), or when memory runs out. Free with hd_hydro_db_free. */
 hd_hydro_db *hd_hydro_db_alloc(int nbody, int nw, int has_A0, int has_Ainf, int nwx, int nhead,
                                int has_C);
+
+/* Bytes hd_hydro_db_alloc would allocate for these counts (SIZE_MAX on
+ * overflow or a negative count). */
+size_t hd_hydro_db_bytes(int nbody, int nw, int has_A0, int has_Ainf, int nwx, int nhead, int has_C);
+
+/* 0 when a database of these counts fits HD_MAX_ALLOC_BYTES (hd_limits.h);
+ * otherwise -1 and "PATH: the database would take X MB (N bodies, ...),
+ * more than the Y MB limit" in err. Readers call it before allocating. */
+int hd_hydro_db_check_size(int nbody, int nw, int has_A0, int has_Ainf, int nwx, int nhead, int has_C,
+                           const char *path, char *err, size_t errlen);
 
 /* Read ROOT.9 (or, without it, ROOT.8) into db's mean-drift arrays; none
  * present is not an error (has_drift stays 0). 0, or HD_E... with

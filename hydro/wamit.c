@@ -10,10 +10,16 @@
  *     '%' are comments;
  *   - the first non-comment line may be a header (WAMIT's NUMHDR=1 writes
  *     "WAMIT Numeric Output -- ...") when it starts with a letter;
- *   - anything else that does not parse is an error naming FILE:LINE: a bad
- *     or non-finite number, a wrong number of columns, a mode index outside
- *     1..WAMIT_MAX_MODE, an entry given twice;
- *   - entries the file leaves out are zero (WAMIT writes only nonzero pairs).
+ *   - anything else that does not parse is an error naming FILE:LINE (and
+ *     the column of a bad token): a bad or non-finite number, a wrong number
+ *     of columns, a mode index outside 1..WAMIT_MAX_MODE, an entry given twice;
+ *   - entries the file leaves out are zero (WAMIT writes only nonzero pairs);
+ *   - .1 and .3 come from one WAMIT run, so when both are there they must
+ *     list the same finite periods: a period one has and the other lacks is
+ *     an error naming both files (a frequency dropped from one file would
+ *     otherwise pass as zero radiation or be interpolated over);
+ *   - the database's size is checked against HD_MAX_ALLOC_BYTES before it is
+ *     allocated (the largest mode and the period count decide it).
  * In .1, PER < 0 is w = 0 and PER = 0 is w = infinity (4 columns, or 5 with a
  * damping column that is ignored); other periods need 5 columns. In .3, lines
  * with PER <= 0 are skipped (the database holds finite frequencies only; at
@@ -21,6 +27,8 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include "hydro/hydro_db.h"
+
+#include <hydrode/hd_error.h>
 
 #include <ctype.h>
 #include <errno.h>
@@ -120,13 +128,14 @@ static const char *column_list(wamit_kind kind, int ncol) {
 /* Parses one data line's ntok tokens (ntok > WAMIT_MAX_COLS means "more")
  * into r; writes the message on failure. */
 static int parse_record(wamit_kind kind, char **tok, int ntok, wamit_rec *r, const char *path,
-                        int line, char *err, size_t errlen) {
+                        int line, const char *base, char *err, size_t errlen) {
   const wamit_layout *lay = &layouts[kind];
   memset(r, 0, sizeof *r);
   r->line = line;
   /* In .1 the period decides the width: no damping column at w = 0, inf. */
   if (kind != FILE_HST && ntok > 0 && parse_real(tok[0], &r->per) != 0) {
-    hd_db_error(err, errlen, "%s:%d: PER: '%s' is not a finite number", path, line, tok[0]);
+    hd_db_error(err, errlen, "%s:%d:%d: PER: '%s' is not a finite number", path, line,
+                (int)(tok[0] - base) + 1, tok[0]);
     return -1;
   }
   int want = lay->ncol;
@@ -148,8 +157,8 @@ static int parse_record(wamit_kind kind, char **tok, int ntok, wamit_rec *r, con
     if (role == COL_I || role == COL_J) {
       int m;
       if (parse_mode(tok[c], &m) != 0) {
-        hd_db_error(err, errlen, "%s:%d: %s: '%s' is not a mode index 1..%d", path, line,
-                lay->name[c], tok[c], WAMIT_MAX_MODE);
+        hd_db_error(err, errlen, "%s:%d:%d: %s: '%s' is not a mode index 1..%d", path, line,
+                    (int)(tok[c] - base) + 1, lay->name[c], tok[c], WAMIT_MAX_MODE);
         return -1;
       }
       *(role == COL_I ? &r->i : &r->j) = m;
@@ -157,8 +166,8 @@ static int parse_record(wamit_kind kind, char **tok, int ntok, wamit_rec *r, con
     }
     double v;
     if (parse_real(tok[c], &v) != 0) {
-      hd_db_error(err, errlen, "%s:%d: %s: '%s' is not a finite number", path, line, lay->name[c],
-              tok[c]);
+      hd_db_error(err, errlen, "%s:%d:%d: %s: '%s' is not a finite number", path, line,
+                  (int)(tok[c] - base) + 1, lay->name[c], tok[c]);
       return -1;
     }
     if (role == COL_BETA)
@@ -178,7 +187,7 @@ static int read_file(wamit_file *f, wamit_kind kind, int required, char *err, si
   if (!fp) {
     if (!required && errno == ENOENT)
       return 0;
-    hd_db_error(err, errlen, "%s: cannot open: %s", f->path, strerror(errno));
+    hd_db_error(err, errlen, "%s: cannot open: %s", f->path, hd_strerror(errno, (char[128]){""}, 128));
     return -1;
   }
   f->present = 1;
@@ -209,7 +218,7 @@ static int read_file(wamit_file *f, wamit_kind kind, int required, char *err, si
     }
     wamit_rec r;
     ndata++;
-    if (parse_record(kind, tok, ntok, &r, f->path, line, err, errlen) != 0) {
+    if (parse_record(kind, tok, ntok, &r, f->path, line, buf, err, errlen) != 0) {
       rc = -1;
       break;
     }
@@ -440,6 +449,34 @@ static int build_axes(const wamit_file *f1, const wamit_file *f3, wamit_axes *ax
   return 0;
 }
 
+/* The first record of f at period p (its line for messages). */
+static int line_of(const wamit_file *f, double p) {
+  for (size_t q = 0; q < f->n; q++)
+    if (f->rec[q].per == p)
+      return f->rec[q].line;
+  return 0;
+}
+
+/* .1's finite periods and .3's are the same set (both sorted descending). */
+static int check_same_periods(const wamit_file *f1, const wamit_file *f3, const wamit_axes *ax, char *err,
+                              size_t errlen) {
+  size_t a = 0, b = 0;
+  while (a < ax->nper || b < ax->nperx) {
+    if (a < ax->nper && b < ax->nperx && ax->per[a] == ax->perx[b]) {
+      a++, b++;
+      continue;
+    }
+    /* descending: the larger period is the one the other file skipped */
+    int in1 = b == ax->nperx || (a < ax->nper && ax->per[a] > ax->perx[b]);
+    const wamit_file *has = in1 ? f1 : f3, *lacks = in1 ? f3 : f1;
+    double p = in1 ? ax->per[a] : ax->perx[b];
+    hd_db_error(err, errlen, "%s: no entries for period %g s, which %s has (line %d): the two files must list "
+                "the same periods", lacks->path, p, has->path, line_of(has, p));
+    return -1;
+  }
+  return 0;
+}
+
 hd_hydro_db *hd_wamit_read(const char *root, double rho, double g, double ulen, char *err,
                            size_t errlen) {
   hd_db_error(err, errlen, "%s", "");
@@ -472,8 +509,13 @@ hd_hydro_db *hd_wamit_read(const char *root, double rho, double g, double ulen, 
     hd_db_error(err, errlen, "%s: out of memory", root);
     goto done;
   }
+  if (f[FILE_3].n > 0 && check_same_periods(&f[FILE_1], &f[FILE_3], &ax, err, errlen) != 0)
+    goto done;
   /* .3 records keep j = 0, which max_mode passes over. */
   nbody = (max_mode(&f[FILE_3], max_mode(&f[FILE_HST], max_mode(&f[FILE_1], 0))) + 5) / 6;
+  if (hd_hydro_db_check_size(nbody, (int)ax.nper, ax.has_A0, ax.has_Ainf, (int)ax.nperx, (int)ax.nbeta,
+                             f[FILE_HST].present, root, err, errlen))
+    goto done;
   db = hd_hydro_db_alloc(nbody, (int)ax.nper, ax.has_A0, ax.has_Ainf, (int)ax.nperx,
                          (int)ax.nbeta, f[FILE_HST].present);
   if (!db) {

@@ -3,6 +3,7 @@
 #define HYDRODE_HYDRODE_H
 
 #include "hd_error.h"
+#include "hd_limits.h"
 #include "hd_model.h"
 #include "hd_force.h"
 #include "hd_sim.h"

@@ -119,6 +119,42 @@ static void test_bad_drift_file(void **state) {
   assert_non_null(strstr(err, "db.9:1"));
 }
 
+/* Issue 21: a .8 file with a period "nan" made the reader write 48 bytes
+ * before its array (heap out of bounds); none of the drift readers checked
+ * that numbers are finite. Each file kind with a NaN period, an infinite Re
+ * and an overflowing period is now an error naming FILE:LINE:COLUMN. */
+static void test_drift_non_finite(void **state) {
+  static const struct {
+    const char *ext, *text, *where;
+  } bad[] = {
+      {".8", "  10.0 0.0 0.0 2 0.4 0.0 0.4 0.0\n  nan 0.0 0.0 1 0.4 0.0 0.4 0.0\n", "db.8:2:3: not a finite number"},
+      {".8", "  10.0 0.0 0.0 2 0.4 0.0 inf 0.0\n", "db.8:1:26: not a finite number"},
+      {".9", "  5.0 0.0 0.0 1 0.6 0.0 0.6 0.0\n NaN 0.0 0.0 1 0.2 0.0 0.2 0.0\n", "db.9:2:2: not a finite number"},
+      {".9", "  1e-320 0.0 0.0 1 0.6 0.0 0.6 0.0\n", "db.9:1: PER 9.99989e-321 s is too small"},
+      {".12d", "  10.0 10.0 0.0 0.0 1 0.2 0.0 0.2 0.0\n  10.0 nan 0.0 0.0 1 0.2 0.0 0.2 0.0\n",
+       "db.12d:2:8: not a finite number"},
+  };
+  char scene[512], path[512], err[512];
+  snprintf(scene, sizeof scene,
+           "simulation: {dt: 0.05, duration: 1}\nbodies:\n  - {name: b, mass: 1, inertia: [1, 1, 1], "
+           "hydro: {database: db}}\n");
+  put("scene.yaml", scene);
+  snprintf(path, sizeof path, "%s/scene.yaml", dir);
+  for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+    write_db(0, 0);
+    unlink("db.8");
+    unlink("db.12d");
+    char name[16];
+    snprintf(name, sizeof name, "db%s", bad[k].ext);
+    put(name, bad[k].text);
+    err[0] = '\0';
+    assert_null(hd_model_load(path, NULL, 0, err, sizeof err));
+    printf("%s\n", err);
+    assert_non_null(strstr(err, bad[k].where));
+    unlink(name);
+  }
+}
+
 static int setup(void **state) {
   snprintf(dir, sizeof dir, "/tmp/hd_drift_XXXXXX");
   if (!mkdtemp(dir)) return -1;
@@ -131,6 +167,7 @@ int main(void) {
       cmocka_unit_test(test_drift_from_8),
       cmocka_unit_test(test_drift_from_12d),
       cmocka_unit_test(test_bad_drift_file),
+      cmocka_unit_test(test_drift_non_finite),
   };
   return cmocka_run_group_tests(tests, setup, NULL);
 }

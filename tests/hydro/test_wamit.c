@@ -417,6 +417,49 @@ static void test_malformed_files(void **state) {
   rmtree(dir);
 }
 
+/* Issue 21: a .1 missing one frequency (every line of one period deleted)
+ * was read silently, the excitation there kept against a gap in the
+ * radiation. .1 and .3 must list the same periods, whichever lacks one. */
+static void test_missing_frequency(void **state) {
+  (void)state;
+  char dir[4096];
+  scratch_dir(dir, sizeof dir);
+  static const char three[] = "10.0 0.0 3 1.0 0.0 1.0 0.0\n 5.0 0.0 3 1.0 0.0 1.0 0.0\n 2.0 0.0 3 1.0 0.0 1.0 0.0\n";
+  write_text(dir, "gap.1", "10.0 3 3 1.5 2.5\n 2.0 3 3 1.6 2.6\n");
+  write_text(dir, "gap.3", three);
+  expect_error(dir, "gap", "gap.1: no entries for period 5 s, which", "gap.3 has (line 2)", NULL);
+  write_text(dir, "gap3.1", "10.0 3 3 1.5 2.5\n 5.0 3 3 1.6 2.6\n 2.0 3 3 1.6 2.6\n");
+  write_text(dir, "gap3.3", "10.0 0.0 3 1.0 0.0 1.0 0.0\n 5.0 0.0 3 1.0 0.0 1.0 0.0\n");
+  expect_error(dir, "gap3", "gap3.3: no entries for period 2 s, which", "gap3.1 has (line 3)", NULL);
+  /* the same periods in both: read */
+  write_text(dir, "full.1", "10.0 3 3 1.5 2.5\n 5.0 3 3 1.6 2.6\n 2.0 3 3 1.6 2.6\n");
+  write_text(dir, "full.3", three);
+  char root[4200], err[512] = "";
+  snprintf(root, sizeof root, "%s/full", dir);
+  hd_hydro_db *db = hd_wamit_read(root, 1000, 9.81, 1, err, sizeof err);
+  assert_non_null(db);
+  assert_int_equal(db->nw, 3);
+  assert_int_equal(db->nwx, 3);
+  hd_hydro_db_free(db);
+  rmtree(dir);
+}
+
+/* Issue 21: a 40 KB .1 naming mode 600 over 2000 periods made the reader
+ * allocate 5.7 GB (and run past 120 s); the size is now checked first. */
+static void test_database_too_large(void **state) {
+  (void)state;
+  char dir[4096], path[4200];
+  scratch_dir(dir, sizeof dir);
+  snprintf(path, sizeof path, "%s/big.1", dir);
+  FILE *f = fopen(path, "w");
+  assert_non_null(f);
+  for (int k = 0; k < 2000; k++) fprintf(f, "%d 600 600 1 1\n", k + 1);
+  assert_int_equal(fclose(f), 0);
+  expect_error(dir, "big", "big: the database would take", "100 bodies, 2000 radiation", "more than the 256 MB limit",
+               NULL);
+  rmtree(dir);
+}
+
 static void test_bad_arguments(void **state) {
   (void)state;
   char err[256] = "";
@@ -504,6 +547,7 @@ int main(void) {
       cmocka_unit_test(test_barge_spot_values),  cmocka_unit_test(test_barge_ulen),
       cmocka_unit_test(test_barge_structure),    cmocka_unit_test(test_synthetic_two_bodies),
       cmocka_unit_test(test_malformed_files),    cmocka_unit_test(test_bad_arguments),
+      cmocka_unit_test(test_missing_frequency),  cmocka_unit_test(test_database_too_large),
       cmocka_unit_test(test_cli_hydro_info),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

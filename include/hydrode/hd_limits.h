@@ -1,0 +1,20 @@
+/* hydrode — documented upper limits.
+ *
+ * Every count a reader takes from a file is checked against what the file can
+ * hold before anything is allocated, and every allocation sized by a file or a
+ * scene is checked against these limits first; going over one is an input
+ * error whose message gives the size asked for and the limit, never an
+ * attempt to allocate it. The limits are far above any real model (docs/
+ * scene-reference.md lists them with the keys they bound); a build may raise
+ * them with -D. */
+#ifndef HYDRODE_HD_LIMITS_H
+#define HYDRODE_HD_LIMITS_H
+
+/* Bytes one hydro database (all its arrays together) or any other single
+ * table read from a file may take: 256 MiB, e.g. 100 bodies (600 DOFs) with
+ * 40 frequencies of added mass and damping. */
+#ifndef HD_MAX_ALLOC_BYTES
+#define HD_MAX_ALLOC_BYTES ((size_t)256 << 20)
+#endif
+
+#endif
