@@ -15,6 +15,24 @@ endif()
 
 include(cmake/HydrodeDeps.cmake)
 
+# Sanitizer and fuzzing builds (.ci/sanitize, tests/fuzz/run.sh). HD_SANITIZE:
+# AddressSanitizer + UndefinedBehaviorSanitizer, every report fatal. HD_FUZZ
+# (clang only): the same plus libFuzzer's coverage instrumentation, and the
+# harnesses in tests/fuzz become libFuzzer programs.
+option(HD_SANITIZE "Build with ASan + UBSan" OFF)
+option(HD_FUZZ "Build the libFuzzer harnesses (clang; implies HD_SANITIZE)" OFF)
+if(HD_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HD_FUZZ needs clang (libFuzzer): CC=clang cmake -DHD_FUZZ=ON ...")
+  endif()
+  set(HD_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(HD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # ---- the library ---------------------------------------------------------
 set(HD_SOURCES
   plugin/error.c
@@ -152,6 +170,7 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+add_subdirectory(tests/fuzz)
 
 # ---- benchmarks (built, never run as tests) -------------------------------
 add_executable(bench_core bench/bench_core.c)

@@ -1,0 +1,43 @@
+# Fuzz harnesses (tests/fuzz/README.md). With HD_FUZZ=ON (clang) they are
+# libFuzzer programs; otherwise each gets the standalone driver, which runs
+# given inputs once (replaying a corpus under the ordinary or sanitizer build).
+function(hd_fuzz name source)
+  if(HD_FUZZ)
+    add_executable(${name} ${source})
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(${name} ${source} ${CMAKE_CURRENT_SOURCE_DIR}/standalone.c)
+  endif()
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE hydrode_static)
+  target_compile_definitions(${name} PRIVATE ${ARGN})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+endfunction()
+
+hd_fuzz(fuzz_scene fuzz_scene.c)
+foreach(ext 1 3 hst 8 9 12d)
+  hd_fuzz(fuzz_wamit_${ext} fuzz_wamit.c FZ_EXT=".${ext}")
+endforeach()
+hd_fuzz(fuzz_bemio_h5 fuzz_bemio_h5.c)
+hd_fuzz(fuzz_capytaine_nc fuzz_capytaine_nc.c)
+set(HD_FUZZ_TEXT gdf stl hh bts polar blade aerodyn cp_table table)
+set(reader 0)
+foreach(r ${HD_FUZZ_TEXT})
+  hd_fuzz(fuzz_${r} fuzz_text.c FZ_READER=${reader})
+  math(EXPR reader "${reader} + 1")
+endforeach()
+
+# Seed makers (tests/fuzz/seeds.sh): the shipped databases as recipes of the
+# structure-aware harnesses.
+foreach(s bemio capytaine)
+  if(s STREQUAL "bemio")
+    set(src fuzz_bemio_h5.c)
+  else()
+    set(src fuzz_capytaine_nc.c)
+  endif()
+  add_executable(fuzz_seed_${s} ${src})
+  target_include_directories(fuzz_seed_${s} PRIVATE ${CMAKE_SOURCE_DIR})
+  target_link_libraries(fuzz_seed_${s} PRIVATE hydrode_static)
+  target_compile_definitions(fuzz_seed_${s} PRIVATE FZ_SEED_MAIN)
+  set_target_properties(fuzz_seed_${s} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+endforeach()
