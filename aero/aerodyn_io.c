@@ -14,13 +14,19 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/stat.h>
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
 
-#define AD_LINE 4096
 #define AD_TOK 64
+
+/* Bytes in the file (-1 when unknown): counts are checked against it. */
+static long long file_size(FILE *f) {
+  struct stat st;
+  return fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode) ? (long long)st.st_size : -1;
+}
 
 /* Splits a line into whitespace tokens (a double-quoted token keeps its
  * spaces, quotes removed). Returns the count (<= AD_TOK). Modifies s. */
@@ -87,9 +93,11 @@ int hd_polar_read(const char *path, hd_polar *p, char *err, size_t errlen) {
   FILE *f = open_or_fail(path, err, errlen);
   if (!f)
     return HD_EIO;
-  char line[AD_LINE], *tok[AD_TOK];
+  char *line = NULL, *tok[AD_TOK];
+  size_t lcap = 0;
+  const long long fsize = file_size(f);
   int ln = 0, n = -1, rc = 0, k = 0;
-  while (fgets(line, sizeof line, f)) {
+  while (getline(&line, &lcap, f) != -1) {
     ln++;
     if (n < 0) {
       if (skip_line(line))
@@ -98,7 +106,13 @@ int hd_polar_read(const char *path, hd_polar *p, char *err, size_t errlen) {
       if (nt >= 2 && strcasecmp(tok[1], "NumAlf") == 0) {
         double v;
         if (!number(tok[0], &v) || v < 2 || v != floor(v) || v > 100000) {
-          snprintf(err, errlen, "%s:%d: NumAlf: expected a count >= 2, got '%s'", path, ln, tok[0]);
+          snprintf(err, errlen, "%s:%d: NumAlf: expected a count 2 .. 100000, got '%s'", path, ln, tok[0]);
+          rc = HD_EINVAL;
+          break;
+        }
+        /* a row is at least three numbers, "0 0 0\n" */
+        if (fsize >= 0 && v > (double)(fsize - ftell(f)) / 6 + 1) {
+          snprintf(err, errlen, "%s:%d: NumAlf %g rows, more than the rest of the file can hold", path, ln, v);
           rc = HD_EINVAL;
           break;
         }
@@ -142,6 +156,7 @@ int hd_polar_read(const char *path, hd_polar *p, char *err, size_t errlen) {
     p->cm[k] = v[3];
     k++;
   }
+  free(line);
   fclose(f);
   if (rc == 0 && n < 0) {
     snprintf(err, errlen, "%s:%d: no NumAlf line (not an AeroDyn airfoil file?)", path, ln);
@@ -244,11 +259,13 @@ int hd_blade_read(const char *path, hd_blade_table *b, char *err, size_t errlen)
   FILE *f = open_or_fail(path, err, errlen);
   if (!f)
     return HD_EIO;
-  char line[AD_LINE], *tok[AD_TOK];
+  char *line = NULL, *tok[AD_TOK];
+  size_t lcap = 0;
+  const long long fsize = file_size(f);
   int ln = 0, n = -1, rc = 0, k = 0, stage = 0, col[C_N], ncol = 0;
   for (int c = 0; c < C_N; c++)
     col[c] = -1;
-  while (rc == 0 && fgets(line, sizeof line, f)) {
+  while (rc == 0 && getline(&line, &lcap, f) != -1) {
     ln++;
     if (skip_line(line))
       continue;
@@ -257,7 +274,13 @@ int hd_blade_read(const char *path, hd_blade_table *b, char *err, size_t errlen)
       if (nt >= 2 && strcasecmp(tok[1], "NumBlNds") == 0) {
         double v;
         if (!number(tok[0], &v) || v < 2 || v != floor(v) || v > 10000) {
-          snprintf(err, errlen, "%s:%d: NumBlNds: expected a count >= 2, got '%s'", path, ln, tok[0]);
+          snprintf(err, errlen, "%s:%d: NumBlNds: expected a count 2 .. 10000, got '%s'", path, ln, tok[0]);
+          rc = HD_EINVAL;
+          break;
+        }
+        /* a row is at least the four required numbers, "0 0 1 1\n" */
+        if (fsize >= 0 && v > (double)(fsize - ftell(f)) / 8 + 1) {
+          snprintf(err, errlen, "%s:%d: NumBlNds %g rows, more than the rest of the file can hold", path, ln, v);
           rc = HD_EINVAL;
           break;
         }
@@ -329,9 +352,9 @@ int hd_blade_read(const char *path, hd_blade_table *b, char *err, size_t errlen)
       snprintf(err, errlen, "%s:%d: blade row %d: BlChord must be > 0 m (got %g)", path, ln, k + 1,
                v[C_CHORD]);
       rc = HD_EINVAL;
-    } else if (v[C_AFID] < 1 || v[C_AFID] != floor(v[C_AFID])) {
-      snprintf(err, errlen, "%s:%d: blade row %d: BlAFID must be an airfoil number >= 1 (got %g)",
-               path, ln, k + 1, v[C_AFID]);
+    } else if (v[C_AFID] < 1 || v[C_AFID] != floor(v[C_AFID]) || v[C_AFID] > HD_AERO_MAX_AIRFOILS) {
+      snprintf(err, errlen, "%s:%d: blade row %d: BlAFID must be an airfoil number 1 .. %d (got %.15g)",
+               path, ln, k + 1, HD_AERO_MAX_AIRFOILS, v[C_AFID]);
       rc = HD_EINVAL;
     }
     if (rc)
@@ -346,6 +369,7 @@ int hd_blade_read(const char *path, hd_blade_table *b, char *err, size_t errlen)
     b->line[k] = ln;
     k++;
   }
+  free(line);
   fclose(f);
   if (rc == 0 && n < 0) {
     snprintf(err, errlen, "%s:%d: no NumBlNds line (not an AeroDyn v15 blade file?)", path, ln);
@@ -416,9 +440,11 @@ int hd_aerodyn_read(const char *path, const char *airfoil_dir, hd_aerodyn_main *
   FILE *f = open_or_fail(path, err, errlen);
   if (!f)
     return HD_EIO;
-  char line[AD_LINE], *tok[AD_TOK];
+  char *line = NULL, *tok[AD_TOK];
+  size_t lcap = 0;
+  const long long fsize = file_size(f);
   int ln = 0, rc = 0, want_af = 0, naf_line = 0;
-  while (rc == 0 && fgets(line, sizeof line, f)) {
+  while (rc == 0 && getline(&line, &lcap, f) != -1) {
     ln++;
     if (skip_line(line))
       continue;
@@ -462,8 +488,20 @@ int hd_aerodyn_read(const char *path, const char *airfoil_dir, hd_aerodyn_main *
       m->skew = number(tok[0], &v) ? (v > 0) : -1;
     } else if (strcasecmp(key, "NumAFfiles") == 0) {
       double v;
-      if (!number(tok[0], &v) || v < 1 || v != floor(v) || v > 1000) {
-        snprintf(err, errlen, "%s:%d: NumAFfiles: expected a count >= 1, got '%s'", path, ln, tok[0]);
+      if (m->af_files) {
+        snprintf(err, errlen, "%s:%d: NumAFfiles given twice (first at line %d)", path, ln, naf_line);
+        rc = HD_EINVAL;
+        break;
+      }
+      if (!number(tok[0], &v) || v < 1 || v != floor(v) || v > HD_AERO_MAX_AIRFOILS) {
+        snprintf(err, errlen, "%s:%d: NumAFfiles: expected a count 1 .. %d, got '%s'", path, ln,
+                 HD_AERO_MAX_AIRFOILS, tok[0]);
+        rc = HD_EINVAL;
+        break;
+      }
+      /* one name per line, at least "a\n" */
+      if (fsize >= 0 && v > (double)(fsize - ftell(f)) / 2 + 1) {
+        snprintf(err, errlen, "%s:%d: NumAFfiles %g names, more than the rest of the file can hold", path, ln, v);
         rc = HD_EINVAL;
         break;
       }
@@ -478,6 +516,7 @@ int hd_aerodyn_read(const char *path, const char *airfoil_dir, hd_aerodyn_main *
         rc = HD_ENOMEM;
     }
   }
+  free(line);
   fclose(f);
   if (rc == HD_ENOMEM)
     snprintf(err, errlen, "%s: out of memory", path);

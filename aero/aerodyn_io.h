@@ -10,6 +10,10 @@
 
 #include <stddef.h>
 
+/* Airfoil files a primary file may list (NumAFfiles) and so the largest
+ * BlAFID a blade file may name. */
+#define HD_AERO_MAX_AIRFOILS 1000
+
 typedef struct hd_polar {
   int n;
   double *alpha;        /* [n], rad, strictly increasing */

@@ -308,7 +308,7 @@ int hd_aero_bem_create(const hd_aero_def *def, hd_aero *out, char *err, size_t e
     goto fail;
   }
   for (int i = 0; i < bt.n; i++) {
-    if (bt.afid[i] > naf) {
+    if (bt.afid[i] < 1 || bt.afid[i] > naf) {
       snprintf(err, errlen, "%s:%d: blade row %d: BlAFID %d but only %d airfoil files", blade,
                bt.line[i], i + 1, bt.afid[i], naf);
       rc = HD_EINVAL;

@@ -1,9 +1,15 @@
 /* Mesh files: WAMIT low-order .gdf and STL, ASCII and binary (hd_mesh.h).
  * Readers weld vertices and make normals outward, so either vertex order is
  * accepted. */
+#define _POSIX_C_SOURCE 200809L
+
 #include <ctype.h>
+#include <errno.h>
+#include <limits.h>
 #include <hydrode/hd_error.h>
+#include <hydrode/hd_limits.h>
 #include <hydrode/hd_mesh.h>
+#include <sys/stat.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -44,6 +50,23 @@ static hd_mesh *finish(const char *path, int np, double *xyz, int *nv, char *err
 
 /* ---- .gdf ------------------------------------------------------------------ */
 
+/* The next line of f into *line (getline's buffer); 0 at the end of the file. */
+static int next_line(FILE *f, char **line, size_t *cap, int *lineno) {
+  if (getline(line, cap, f) == -1) return 0;
+  (*lineno)++;
+  return 1;
+}
+
+/* A whole number filling the first token of s, within [lo, hi]. */
+static int first_int(const char *s, long lo, long hi, long *out) {
+  char *end;
+  errno = 0;
+  long v = strtol(s, &end, 10);
+  if (end == s || errno || v < lo || v > hi || (*end && !isspace((unsigned char)*end))) return -1;
+  *out = v;
+  return 0;
+}
+
 hd_mesh *hd_mesh_read_gdf(const char *path, char *err, size_t errlen) {
   if (!path) {
     hd_mesh_msg(err, errlen, "no mesh file");
@@ -51,29 +74,55 @@ hd_mesh *hd_mesh_read_gdf(const char *path, char *err, size_t errlen) {
   }
   FILE *f = fopen(path, "r");
   if (!f) {
-    hd_mesh_msg(err, errlen, "%s: cannot open", path);
+    hd_mesh_msg(err, errlen, "%s: cannot open: %s", path, hd_strerror(errno, (char[128]){""}, 128));
     return NULL;
   }
-  char line[1024];
-  double ulen = 1, grav = 0;
-  int isx = 0, isy = 0, npan = 0;
+  struct stat st;
+  long long fsize = fstat(fileno(f), &st) == 0 ? (long long)st.st_size : -1;
+  char *line = NULL;
+  size_t lcap = 0;
+  int lineno = 0;
+  double ulen = 1;
+  long isx = 0, isy = 0, npan = 0;
   hd_mesh *m = NULL;
   double *xyz = NULL;
   int *nv = NULL;
-  if (!fgets(line, sizeof line, f)) goto short_file;
-  if (!fgets(line, sizeof line, f)) goto short_file;
-  if (sscanf(line, "%lf %lf", &ulen, &grav) < 1 || !(ulen > 0)) {
-    hd_mesh_msg(err, errlen, "%s:2: expected 'ULEN GRAV' with ULEN > 0", path);
+  if (!next_line(f, &line, &lcap, &lineno) || !next_line(f, &line, &lcap, &lineno)) goto short_file;
+  {
+    char *end;
+    ulen = strtod(line, &end);
+    if (end == line || !(ulen > 0) || !isfinite(ulen)) {
+      hd_mesh_msg(err, errlen, "%s:2: expected 'ULEN GRAV' with ULEN > 0", path);
+      goto done;
+    }
+  }
+  if (!next_line(f, &line, &lcap, &lineno)) goto short_file;
+  {
+    char *rest = line;
+    while (*rest && isspace((unsigned char)*rest)) rest++;
+    char *second = rest;
+    while (*second && !isspace((unsigned char)*second)) second++;
+    if (first_int(rest, 0, 1, &isx) || first_int(second, 0, 1, &isy)) {
+      hd_mesh_msg(err, errlen, "%s:3: expected 'ISX ISY', each 0 or 1", path);
+      goto done;
+    }
+  }
+  if (!next_line(f, &line, &lcap, &lineno)) goto short_file;
+  /* Each panel is 12 numbers of at least two bytes each ("0 "): the file's
+   * size bounds NPAN before anything is allocated. */
+  long long room = fsize < 0 ? -1 : (fsize - ftell(f) + 1) / 24;
+  if (first_int(line, 1, LONG_MAX / 4, &npan)) {
+    hd_mesh_msg(err, errlen, "%s:4: expected the number of panels NPAN, 1 .. %d", path, HD_MAX_PANELS);
     goto done;
   }
-  if (!fgets(line, sizeof line, f)) goto short_file;
-  if (sscanf(line, "%d %d", &isx, &isy) != 2 || isx < 0 || isx > 1 || isy < 0 || isy > 1) {
-    hd_mesh_msg(err, errlen, "%s:3: expected 'ISX ISY', each 0 or 1", path);
+  if (room >= 0 && npan > room) {
+    hd_mesh_msg(err, errlen, "%s:4: NPAN %ld panels, but the file's %lld bytes hold at most %lld", path, npan,
+                 fsize, room);
     goto done;
   }
-  if (!fgets(line, sizeof line, f)) goto short_file;
-  if (sscanf(line, "%d", &npan) != 1 || npan < 1 || npan > 50000000) {
-    hd_mesh_msg(err, errlen, "%s:4: expected the number of panels NPAN >= 1", path);
+  if (npan * (isx ? 2 : 1) * (isy ? 2 : 1) > HD_MAX_PANELS) {
+    hd_mesh_msg(err, errlen, "%s:4: NPAN %ld with its symmetry copies is more than %d panels", path, npan,
+                 HD_MAX_PANELS);
     goto done;
   }
   int copies = (isx ? 2 : 1) * (isy ? 2 : 1), total = npan * copies;
@@ -86,11 +135,18 @@ hd_mesh *hd_mesh_read_gdf(const char *path, char *err, size_t errlen) {
   for (int p = 0; p < npan; p++) {
     for (int j = 0; j < 12; j++)
       if (fscanf(f, "%lf", &xyz[12 * p + j]) != 1) {
-        hd_mesh_msg(err, errlen, "%s: panel %d of %d: expected 4 vertices (x y z), file ends or has text",
+        hd_mesh_msg(err, errlen, "%s: panel %d of %ld: expected 4 vertices (x y z), file ends or has text",
                     path, p + 1, npan);
         goto done;
       }
-    for (int j = 0; j < 12; j++) xyz[12 * p + j] *= ulen;
+    for (int j = 0; j < 12; j++) {
+      xyz[12 * p + j] *= ulen;
+      if (!isfinite(xyz[12 * p + j])) {
+        hd_mesh_msg(err, errlen, "%s: panel %d of %ld: vertex %d is not finite (x ULEN)", path, p + 1, npan,
+                    j / 3 + 1);
+        goto done;
+      }
+    }
     nv[p] = 4;
   }
   /* Symmetry planes: mirror images with the vertex order reversed so the
@@ -121,6 +177,7 @@ hd_mesh *hd_mesh_read_gdf(const char *path, char *err, size_t errlen) {
 short_file:
   hd_mesh_msg(err, errlen, "%s: the header (title, ULEN GRAV, ISX ISY, NPAN) is incomplete", path);
 done:
+  free(line);
   free(xyz);
   free(nv);
   fclose(f);
@@ -153,6 +210,7 @@ int hd_mesh_write_gdf(const hd_mesh *m, const char *path, double g, char *err, s
 /* ---- STL -------------------------------------------------------------------- */
 
 static int add_tri(double **xyz, int **nv, int *n, int *cap, const double *r) {
+  if (*n == HD_MAX_PANELS) return HD_ESCENE;
   if (*n == *cap) {
     int c = *cap ? 2 * *cap : 1024;
     double *x = realloc(*xyz, sizeof(double) * 12 * (size_t)c);
@@ -168,6 +226,12 @@ static int add_tri(double **xyz, int **nv, int *n, int *cap, const double *r) {
   (*nv)[*n] = 3;
   (*n)++;
   return 0;
+}
+
+static int finite9(const double *r) {
+  for (int k = 0; k < 9; k++)
+    if (!isfinite(r[k])) return 0;
+  return 1;
 }
 
 static float get_f32(const unsigned char *b) {
@@ -193,7 +257,7 @@ hd_mesh *hd_mesh_read_stl(const char *path, char *err, size_t errlen) {
   unsigned char head[84];
   size_t got = fread(head, 1, 84, f);
   double *xyz = NULL, r[9];
-  int *nv = NULL, n = 0, cap = 0;
+  int *nv = NULL, n = 0, cap = 0, rc = 0;
   hd_mesh *m = NULL;
   uint32_t ntri = got == 84 ? (uint32_t)head[80] | (uint32_t)head[81] << 8 |
                                   (uint32_t)head[82] << 16 | (uint32_t)head[83] << 24
@@ -203,7 +267,11 @@ hd_mesh *hd_mesh_read_stl(const char *path, char *err, size_t errlen) {
     for (uint32_t t = 0; t < ntri; t++) {
       if (fread(b, 1, 50, f) != 50) break;
       for (int k = 0; k < 9; k++) r[k] = get_f32(b + 12 + 4 * k);
-      if (add_tri(&xyz, &nv, &n, &cap, r)) goto nomem;
+      if (!finite9(r)) {
+        hd_mesh_msg(err, errlen, "%s: triangle %u: a vertex is not finite", path, t + 1);
+        goto done;
+      }
+      if ((rc = add_tri(&xyz, &nv, &n, &cap, r))) goto toobig;
     }
   } else {
     rewind(f);
@@ -223,8 +291,12 @@ hd_mesh *hd_mesh_read_stl(const char *path, char *err, size_t errlen) {
           hd_mesh_msg(err, errlen, "%s: near line %d: 'vertex' needs three numbers", path, line);
           goto done;
         }
+        if (!isfinite(r[3 * k]) || !isfinite(r[3 * k + 1]) || !isfinite(r[3 * k + 2])) {
+          hd_mesh_msg(err, errlen, "%s: near line %d: vertex is not finite", path, line);
+          goto done;
+        }
         if (++k == 3) {
-          if (add_tri(&xyz, &nv, &n, &cap, r)) goto nomem;
+          if ((rc = add_tri(&xyz, &nv, &n, &cap, r))) goto toobig;
           k = 0;
         }
       } else if (strcasecmp(word, "endfacet") == 0 && k != 0) {
@@ -242,8 +314,11 @@ hd_mesh *hd_mesh_read_stl(const char *path, char *err, size_t errlen) {
   }
   m = finish(path, n, xyz, nv, err, errlen);
   goto done;
-nomem:
-  hd_mesh_msg(err, errlen, "%s: out of memory", path);
+toobig:
+  if (rc == HD_ESCENE)
+    hd_mesh_msg(err, errlen, "%s: more than %d triangles", path, HD_MAX_PANELS);
+  else
+    hd_mesh_msg(err, errlen, "%s: out of memory", path);
 done:
   free(xyz);
   free(nv);

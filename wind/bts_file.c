@@ -3,12 +3,15 @@
 #include "wind/bts_file.h"
 
 #include <errno.h>
+#include <stdint.h>
+#include <sys/stat.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "hydrode/hd_error.h"
+#include "hydrode/hd_limits.h"
 
 #define BTS_HEADER 70
 /* A description longer than this is not a TurbSim file (TurbSim writes ~100 bytes). */
@@ -105,14 +108,29 @@ int hd_bts_read(const char *path, hd_bts **out, char *err, size_t errlen) {
     hd_bts_free(b);
     return fail(err, errlen, HD_ESCENE, path, msg);
   }
-  b->desc = calloc((size_t)dlen + 1, 1);
-  size_t per = (size_t)(b->nz * b->ny + b->ntwr) * 3;
-  size_t nraw = per * (size_t)b->nt;
-  if (nraw / per != (size_t)b->nt || nraw > ((size_t)1 << 34)) {
+  /* The header's counts against the file's size, before anything is allocated
+   * (nz, ny, ntwr <= 1e5 and nt < 2^31: the products fit 64 bits). */
+  const uint64_t per64 = ((uint64_t)b->nz * (uint64_t)b->ny + (uint64_t)b->ntwr) * 3;
+  const uint64_t need = BTS_HEADER + (uint64_t)dlen + 2 * per64 * (uint64_t)b->nt;
+  struct stat st;
+  if (fstat(fileno(f), &st) == 0 && (uint64_t)st.st_size < need) {
+    snprintf(msg, sizeof msg,
+             "%lld bytes, but its header (nz %d x ny %d + ntwr %d points, nt %d steps, description %d bytes) "
+             "needs %llu", (long long)st.st_size, b->nz, b->ny, b->ntwr, b->nt, (int)dlen, (unsigned long long)need);
     fclose(f);
     hd_bts_free(b);
-    return fail(err, errlen, HD_ESCENE, path, "grid too large");
+    return fail(err, errlen, HD_ESCENE, path, msg);
   }
+  if (2 * per64 * (uint64_t)b->nt > HD_MAX_ALLOC_BYTES) {
+    snprintf(msg, sizeof msg, "the wind field would take %.1f MB, more than the %.0f MB limit (HD_MAX_ALLOC_BYTES)",
+             (double)(2 * per64 * (uint64_t)b->nt) / 1048576.0, (double)HD_MAX_ALLOC_BYTES / 1048576.0);
+    fclose(f);
+    hd_bts_free(b);
+    return fail(err, errlen, HD_ESCENE, path, msg);
+  }
+  b->desc = calloc((size_t)dlen + 1, 1);
+  size_t per = (size_t)per64;
+  size_t nraw = per * (size_t)b->nt;
   b->raw = malloc(sizeof(int16_t) * nraw);
   unsigned char *buf = malloc(2 * per);
   if (!b->desc || !b->raw || !buf) {

@@ -17,4 +17,10 @@
 #define HD_MAX_ALLOC_BYTES ((size_t)256 << 20)
 #endif
 
+/* Panels of one mesh (a .gdf or STL file after its symmetry copies, or a
+ * barge preset): one million, 100 MB of vertices and indices. */
+#ifndef HD_MAX_PANELS
+#define HD_MAX_PANELS 1000000
+#endif
+
 #endif

@@ -402,6 +402,17 @@ static void file_errors(void **state) {
   hd_aero a;
   expect(hd_aero_create(&d, &a, err, sizeof err), err, "blade.dat:7: blade row 3: BlAFID 2 but only 1 airfoil files");
   assert_null(a.self);
+  /* Issue 21: BlAFID 22222222222 passed the "whole and >= 1" check, the int
+   * cast overflowed and the rotor read far outside the airfoil table
+   * (segmentation fault in the polar lookup). */
+  assert_int_equal(tu_write_file(dir, "blade_afid.dat",
+                                 "  2 NumBlNds\nBlSpn BlTwist BlChord BlAFID\n(m) (deg) (m) (-)\n0 1 1 1\n"
+                                 "61.5 0 1 22222222222\n"), 0);
+  snprintf(q, sizeof q, "%s/blade_afid.dat", dir);
+  expect(hd_aero_create(&d, &a, err, sizeof err), err,
+         "blade_afid.dat:5: blade row 2: BlAFID must be an airfoil number 1 .. 1000 (got 22222222222)");
+  assert_null(a.self);
+  snprintf(q, sizeof q, "%s/blade.dat", dir);
   assert_int_equal(tu_write_file(dir, "blade2.dat",
                                  "  2 NumBlNds\nBlSpn BlTwist BlChord\n(m) (deg) (m)\n0 1 1\n"), 0);
   snprintf(q, sizeof q, "%s/blade2.dat", dir);
@@ -446,6 +457,11 @@ static void file_errors(void **state) {
   snprintf(prim, sizeof prim, "%s/primary2.dat", dir);
   expect(hd_aerodyn_read(prim, NULL, &am, err, sizeof err), err,
          "primary2.dat:2: end of file: NumAFfiles (line 1) lists 2 more airfoil files");
+  /* a second NumAFfiles re-allocated the list while the count ran on (heap
+   * overflow and a leak); now an error */
+  assert_int_equal(tu_write_file(dir, "primary3.dat", "2 NumAFfiles\n\"a.dat\"\n\"b.dat\"\n1 NumAFfiles\n\"c.dat\"\n"), 0);
+  snprintf(prim, sizeof prim, "%s/primary3.dat", dir);
+  expect(hd_aerodyn_read(prim, NULL, &am, err, sizeof err), err, "primary3.dat:4: NumAFfiles given twice (first at line 1)");
   d.blade_file = "/nonexistent/blade.dat";
   expect(hd_aero_create(&d, &a, err, sizeof err), err, "/nonexistent/blade.dat: cannot open");
   d.blade_file = NULL;

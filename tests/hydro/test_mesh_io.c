@@ -130,7 +130,8 @@ static void test_bad_files(void **st) {
   assert_non_null(strstr(err, "cannot open"));
   assert_null(hd_mesh_read("x.obj", err, sizeof err));
   assert_non_null(strstr(err, "unknown mesh format"));
-  assert_int_equal(tu_write_file(dir, "short.gdf", "t\n1 9.81\n0 0\n2\n0 0 0 1 0 0 1 1 0 0 1 0\n"), 0);
+  assert_int_equal(
+      tu_write_file(dir, "short.gdf", "t\n1 9.81\n0 0\n2\n0 0 0 1 0 0 1 1 0 0 1 0\n0 0 0 1 0 0 1 1 0 0 1 x\n"), 0);
   char path[600];
   snprintf(path, sizeof path, "%s/short.gdf", dir);
   assert_null(hd_mesh_read(path, err, sizeof err));
@@ -144,6 +145,30 @@ static void test_bad_files(void **st) {
   assert_int_equal(hd_mesh_write_stl(NULL, path, 0, err, sizeof err), HD_EINVAL);
 }
 
+/* Issue 21: a 48-byte .gdf with NPAN 5e7 allocated 19 GB and ran 143 s
+ * before failing; NPAN is now checked against what the file can hold (and
+ * HD_MAX_PANELS) before any allocation. Non-finite vertices are errors. */
+static void test_gdf_counts_bounded(void **st) {
+  (void)st;
+  char err[512] = "", path[600];
+  snprintf(path, sizeof path, "%s/huge.gdf", dir);
+  assert_int_equal(tu_write_file(dir, "huge.gdf", "t\n1 9.81\n0 0\n50000000\n0 0 0 1 0 0 1 1 0 0 1 0\n"), 0);
+  assert_null(hd_mesh_read(path, err, sizeof err));
+  printf("%s\n", err);
+  assert_non_null(strstr(err, "huge.gdf:4: NPAN 50000000 panels, but the file's 46 bytes hold at most 1"));
+  assert_int_equal(tu_write_file(dir, "huge.gdf", "t\n1 9.81\n0 0\n99999999999999999999\n"), 0);
+  assert_null(hd_mesh_read(path, err, sizeof err));
+  assert_non_null(strstr(err, "huge.gdf:4: expected the number of panels NPAN, 1 .. 1000000"));
+  assert_int_equal(tu_write_file(dir, "huge.gdf", "t\n1 9.81\n1 1\n1\n0 0 0 1 0 0 1 1 0 0 1 nan\n"), 0);
+  assert_null(hd_mesh_read(path, err, sizeof err));
+  assert_non_null(strstr(err, "panel 1 of 1: vertex 4 is not finite"));
+  assert_int_equal(tu_write_file(dir, "inf.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"
+                                                  "vertex 1 0 inf\nvertex 0 1 0\nendloop\nendfacet\n"), 0);
+  snprintf(path, sizeof path, "%s/inf.stl", dir);
+  assert_null(hd_mesh_read(path, err, sizeof err));
+  assert_non_null(strstr(err, "inf.stl: near line 5: vertex is not finite"));
+}
+
 int main(void) {
   snprintf(dir, sizeof dir, "%s/tests/mesh_io", HD_BUILD_DIR);
   char cmd[600];
@@ -154,6 +179,7 @@ int main(void) {
       cmocka_unit_test(test_gdf_symmetry),
       cmocka_unit_test(test_stl_round_trip),
       cmocka_unit_test(test_bad_files),
+      cmocka_unit_test(test_gdf_counts_bounded),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

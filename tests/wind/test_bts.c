@@ -279,6 +279,39 @@ static void test_export_turbulence(void **state) {
   }
 }
 
+/* A 70-byte header as TurbSim lays it out (FACTS.md B5). */
+static void header_bytes(unsigned char *h, int nz, int ny, int ntwr, int nt) {
+  memset(h, 0, 70);
+  h[0] = 7;
+  const int32_t ints[4] = {nz, ny, ntwr, nt};
+  for (int k = 0; k < 4; k++)
+    for (int b = 0; b < 4; b++) h[2 + 4 * k + b] = (unsigned char)((uint32_t)ints[k] >> (8 * b));
+  const float fl[12] = {1, 1, 0.05f, 10, 90, 1, 1, 0, 1, 0, 1, 0}; /* dz dy dt uhub zhub zbottom, scl/off x 3 */
+  for (int k = 0; k < 12; k++) memcpy(h + 18 + 4 * k, &fl[k], 4); /* little-endian host */
+}
+
+/* Issue 21: nz * ny overflowed int, and a 70-byte file made the reader ask
+ * for 30 GB before looking at the file's size. The header's counts are now
+ * checked against the size first (and against HD_MAX_ALLOC_BYTES). */
+static void test_counts_bounded(void **state) {
+  (void)state;
+  const char *d = dir();
+  char path[600], err[512] = "";
+  unsigned char h[70];
+  header_bytes(h, 100000, 100000, 0, 1);
+  snprintf(path, sizeof path, "%s/huge.bts", d);
+  FILE *f = fopen(path, "wb");
+  assert_non_null(f);
+  assert_int_equal(fwrite(h, 1, 70, f), 70);
+  assert_int_equal(fclose(f), 0);
+  hd_bts *b = NULL;
+  assert_int_equal(hd_bts_read(path, &b, err, sizeof err), HD_ESCENE);
+  printf("%s\n", err);
+  assert_non_null(strstr(err, "huge.bts: 70 bytes, but its header (nz 100000 x ny 100000 + ntwr 0 points, nt 1 steps"));
+  assert_non_null(strstr(err, "needs 60000000070"));
+  assert_null(b);
+}
+
 static void test_bad_files(void **state) {
   (void)state;
   const char *d = dir();
@@ -304,7 +337,9 @@ static void test_bad_files(void **state) {
   snprintf(path, sizeof path, "%s/short.yaml", d);
   assert_null(hd_model_load(path, NULL, 0, err, sizeof err));
   assert_non_null(strstr(err, "short.yaml:4:25: wind.file: "));
-  assert_non_null(strstr(err, "short.bts: file ends at time step 6 of 6"));
+  printf("%s\n", err);
+  assert_non_null(strstr(err, "short.bts: "));
+  assert_non_null(strstr(err, "short.bts: 871 bytes, but its header (nz 4 x ny 5 + ntwr 2 points, nt 6 steps, description 19 bytes) needs 881"));
   /* not a TurbSim file */
   buf[0] = 3;
   snprintf(path, sizeof path, "%s/notbts.bts", d);
@@ -351,6 +386,7 @@ int main(void) {
       cmocka_unit_test(test_grid_points_and_interpolation),
       cmocka_unit_test(test_export_turbulence),
       cmocka_unit_test(test_bad_files),
+      cmocka_unit_test(test_counts_bounded),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
