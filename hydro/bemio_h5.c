@@ -12,6 +12,7 @@
 
 #include "hydro/hydro_db.h"
 #include <hydrode/hd_error.h>
+#include <hydrode/hd_limits.h>
 
 #include <errno.h>
 #include <hdf5.h>
@@ -217,7 +218,19 @@ static int read_arr(const rd *r, const char *name, h5arr *a) {
       }
       a->n *= (size_t)a->dims[i];
     }
-    if (a->n == SIZE_MAX || !(a->v = malloc((a->n ? a->n : 1) * sizeof(double))))
+    /* The declared size against the limit and against what the file stores
+     * (a dataset may declare any shape and store nothing: unwritten chunks
+     * read as fill values; 1100 is above gzip's largest ratio). */
+    size_t esize = t < 0 ? 0 : H5Tget_size(t);
+    double stored = (double)H5Dget_storage_size(d);
+    if (a->n != SIZE_MAX && a->n > HD_MAX_ALLOC_BYTES / sizeof(double))
+      hd_db_error(r->err, r->errlen, "%s: %s: %zu values (%.1f MB), more than the %.0f MB limit (HD_MAX_ALLOC_BYTES)",
+                  r->path, name, a->n, (double)a->n * sizeof(double) / 1048576.0,
+                  (double)HD_MAX_ALLOC_BYTES / 1048576.0);
+    else if (a->n != SIZE_MAX && a->n > 0 && stored * 1100.0 < (double)a->n * (double)esize)
+      hd_db_error(r->err, r->errlen, "%s: %s: declares %zu values but the file stores %.0f bytes of them",
+                  r->path, name, a->n, stored);
+    else if (a->n == SIZE_MAX || !(a->v = malloc((a->n ? a->n : 1) * sizeof(double))))
       hd_db_error(r->err, r->errlen, "%s: %s: out of memory", r->path, name);
     else if (a->n > 0 && H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, a->v) < 0)
       hd_db_error(r->err, r->errlen, "%s: %s: HDF5 read failed", r->path, name);
@@ -475,6 +488,9 @@ static hd_hydro_db *read_open(const rd *r) {
     }
   }
 
+  if (hd_hydro_db_check_size(nb, has[K_A] ? nf : 0, 0, has[K_AINF], has[K_XRE] ? nf : 0, nh, has[K_C], r->path,
+                             r->err, r->errlen))
+    goto done;
   db = hd_hydro_db_alloc(nb, has[K_A] ? nf : 0, 0, has[K_AINF], has[K_XRE] ? nf : 0, nh, has[K_C]);
   if (!db) {
     hd_db_error(r->err, r->errlen, "%s: out of memory", r->path);

@@ -9,8 +9,11 @@
 #include "hydro/capytaine_nc.h"
 
 #include "hydro/hydro_db.h"
+#include <hydrode/hd_limits.h>
 #include <math.h>
 #include <netcdf.h>
+#include <pthread.h>
+#include <sys/stat.h>
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -20,6 +23,10 @@
 
 #define CPT_MAX_BODY 100
 #define CPT_NAME 128
+
+/* libnetcdf keeps process-wide state without locks: hydrode serialises its
+ * use (the thread-safety contract in hydrode.h). */
+static pthread_mutex_t netcdf_lock = PTHREAD_MUTEX_INITIALIZER;
 
 
 /* The dimensions hydrode addresses, by role. */
@@ -36,6 +43,7 @@ typedef struct cpt {
   char body[CPT_MAX_BODY][CPT_NAME]; /* body name prefixes, "" for a plain rigid body */
   int *map[NROLE];   /* R_I, R_R: file DOF index -> database DOF */
   int re, im;        /* positions of "re" and "im" along `complex` */
+  double fsize;      /* bytes in the file (values declared beyond ~1100 x this are not stored) */
 } cpt;
 
 static const char *const role_name[NROLE] = {"omega", "wave_direction", "influenced_dof",
@@ -53,6 +61,14 @@ static int read_names(const cpt *c, const char *var, size_t n, char (*out)[CPT_N
   nc_type t;
   if ((st = nc_inq_varid(c->nc, var, &id)) || (st = nc_inq_var(c->nc, id, NULL, &t, &nd, NULL, NULL)))
     return nc_fail(c, var, st);
+  /* the variable must run along a dimension of exactly n entries, or the
+   * library writes past out[] */
+  size_t len0 = 0;
+  if ((nd == 1 || nd == 2) && (nc_inq_vardimid(c->nc, id, dims) || nc_inq_dimlen(c->nc, dims[0], &len0) || len0 != n)) {
+    hd_db_error(c->err, c->errlen, "%s: %s: %zu entries, expected %zu (the length of its dimension)", c->path, var,
+                len0, n);
+    return -1;
+  }
   if (t == NC_STRING && nd == 1) {
     char **s = calloc(n ? n : 1, sizeof *s);
     if (!s || (st = nc_get_var_string(c->nc, id, s))) {
@@ -66,7 +82,7 @@ static int read_names(const cpt *c, const char *var, size_t n, char (*out)[CPT_N
     return 0;
   }
   size_t w = 0;
-  if (t == NC_CHAR && nd == 2 && !nc_inq_vardimid(c->nc, id, dims) && !nc_inq_dimlen(c->nc, dims[1], &w)) {
+  if (t == NC_CHAR && nd == 2 && !nc_inq_dimlen(c->nc, dims[1], &w) && w <= 4096) {
     char *buf = calloc(n * w + 1, 1);
     if (!buf || (st = nc_get_var_text(c->nc, id, buf))) {
       free(buf);
@@ -86,6 +102,11 @@ static int read_names(const cpt *c, const char *var, size_t n, char (*out)[CPT_N
 static int map_dofs(cpt *c, cpt_role role, int define) {
   static const char *const rigid[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   size_t n = c->len[role];
+  if (n > (size_t)6 * CPT_MAX_BODY) {
+    hd_db_error(c->err, c->errlen, "%s: %s: %zu DOFs, more than %d bodies can have", c->path, role_name[role], n,
+                CPT_MAX_BODY);
+    return -1;
+  }
   char(*names)[CPT_NAME] = calloc(n ? n : 1, sizeof *names);
   c->map[role] = calloc(n ? n : 1, sizeof(int));
   if (!names || !c->map[role]) {
@@ -171,7 +192,20 @@ static int read_var(const cpt *c, const char *name, const int need[NROLE], doubl
               c->path, name, dn, len[d]);
       return -1;
     }
-    total *= len[d];
+    if (len[d] && total > SIZE_MAX / len[d]) total = SIZE_MAX;
+    else total *= len[d];
+  }
+  size_t esize = 0;
+  nc_inq_type(c->nc, t, NULL, &esize);
+  if (total > HD_MAX_ALLOC_BYTES / sizeof(double)) {
+    hd_db_error(c->err, c->errlen, "%s: %s: %.0f values, more than the %.0f MB limit (HD_MAX_ALLOC_BYTES)", c->path,
+                name, (double)total, (double)HD_MAX_ALLOC_BYTES / 1048576.0);
+    return -1;
+  }
+  if (total > 0 && (double)total * (double)esize > 1100.0 * c->fsize) {
+    hd_db_error(c->err, c->errlen, "%s: %s: declares %zu values, more than the file's %.0f bytes can store", c->path,
+                name, total, c->fsize);
+    return -1;
   }
   for (int r = 0; r < NROLE; r++)
     if (need[r] && !seen[r]) {
@@ -360,11 +394,15 @@ static hd_hydro_db *read_open(cpt *c, double rho, double g) {
   double rho_f = rho, g_f = g;
   if (read_scalar(c, "rho", &rho_f) < 0 || read_scalar(c, "g", &g_f) < 0)
     goto done;
-  if (!(rho_f > 0) || !(g_f > 0)) {
-    hd_db_error(c->err, c->errlen, "%s: rho and g must be positive (file has %g, %g)", c->path, rho_f, g_f);
+  const double sA = rho / rho_f, sX = (rho * g) / (rho_f * g_f);
+  if (!(rho_f > 0) || !(g_f > 0) || !isfinite(sA) || !isfinite(sX) || !(sA > 0) || !(sX > 0)) {
+    hd_db_error(c->err, c->errlen, "%s: rho and g must be positive and finite (file has %g, %g)", c->path, rho_f,
+                g_f);
     goto done;
   }
-  const double sA = rho / rho_f, sX = (rho * g) / (rho_f * g_f);
+  if (hd_hydro_db_check_size(c->nbody, (int)nw, at0 >= 0, atinf >= 0, has_exc ? (int)nw : 0, (int)nh, has_C,
+                             c->path, c->err, c->errlen))
+    goto done;
 
   db = hd_hydro_db_alloc(c->nbody, (int)nw, at0 >= 0, atinf >= 0, has_exc ? (int)nw : 0, (int)nh,
                          has_C);
@@ -480,7 +518,11 @@ hd_hydro_db *hd_capytaine_read(const char *path, double rho, double g, char *err
   c->path = path, c->err = err, c->errlen = errlen;
   for (int r = 0; r < NROLE; r++)
     c->dim[r] = -1;
+  struct stat sb;
+  c->fsize = stat(path, &sb) == 0 ? (double)sb.st_size : 0;
   hd_hydro_db *db = NULL;
+  /* libnetcdf is not thread-safe: one read at a time in the process */
+  pthread_mutex_lock(&netcdf_lock);
   int st = nc_open(path, NC_NOWRITE, &c->nc);
   if (st != NC_NOERR)
     hd_db_error(err, errlen, "%s: cannot open as NetCDF: %s", path, nc_strerror(st));
@@ -488,6 +530,7 @@ hd_hydro_db *hd_capytaine_read(const char *path, double rho, double g, char *err
     db = read_open(c, rho, g);
     nc_close(c->nc);
   }
+  pthread_mutex_unlock(&netcdf_lock);
   for (int r = 0; r < NROLE; r++)
     free(c->map[r]);
   free(c);

@@ -476,6 +476,48 @@ static void test_errors(void **state) {
 }
 
 /* hd_hydro_db_load: by extension, rescaled to the asked rho and g. */
+/* Found while writing tests/fuzz/fuzz_bemio_h5: a dataset may declare any
+ * shape and store nothing (unwritten chunks read as fill values), and the
+ * reader allocated and filled whatever was declared. A declared size beyond
+ * what the file stores, or beyond HD_MAX_ALLOC_BYTES, is now refused before
+ * any allocation. */
+static void test_declared_not_stored(void **state) {
+  (void)state;
+  const char *path = tmp("declared.h5");
+  hid_t f = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  assert_true(f >= 0);
+  hid_t g = H5Gcreate2(f, "/simulation_parameters", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const double rho = 1025, grav = 9.81;
+  hid_t one = H5Screate(H5S_SCALAR);
+  hid_t d = H5Dcreate2(g, "rho", H5T_NATIVE_DOUBLE, one, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &rho);
+  H5Dclose(d);
+  d = H5Dcreate2(g, "g", H5T_NATIVE_DOUBLE, one, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &grav);
+  H5Dclose(d);
+  for (int which = 0; which < 2; which++) {
+    /* 2^24 frequencies (128 MB) chunked and never written; then 2^26 (512 MB) */
+    hsize_t n = which ? (hsize_t)1 << 26 : (hsize_t)1 << 24, chunk = 1024;
+    hid_t sp = H5Screate_simple(1, &n, NULL), dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(dcpl, 1, &chunk);
+    if (which) H5Ldelete(g, "w", H5P_DEFAULT);
+    d = H5Dcreate2(g, "w", H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+    assert_true(d >= 0);
+    H5Dclose(d);
+    H5Pclose(dcpl);
+    H5Sclose(sp);
+    H5Fflush(f, H5F_SCOPE_GLOBAL);
+    char err[512] = "";
+    assert_null(hd_bemio_read(path, err, sizeof err));
+    printf("%s\n", err);
+    assert_non_null(strstr(err, which ? "/simulation_parameters/w: 67108864 values (512.0 MB), more than the 256 MB limit"
+                                      : "/simulation_parameters/w: declares 16777216 values but the file stores 0 bytes"));
+  }
+  H5Sclose(one);
+  H5Gclose(g);
+  H5Fclose(f);
+}
+
 static void test_load_dispatch(void **state) {
   hd_hydro_db *db = synthetic(1);
   db->ulen = 1;
@@ -560,6 +602,7 @@ int main(void) {
       cmocka_unit_test(test_bemio_only),           cmocka_unit_test(test_variants),
       cmocka_unit_test(test_iti_barge),            cmocka_unit_test(test_errors),
       cmocka_unit_test(test_load_dispatch),        cmocka_unit_test(test_scene_h5),
+      cmocka_unit_test(test_declared_not_stored),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -365,11 +365,58 @@ static void test_errors(void **state) {
   assert_non_null(strstr(err, "ulen"));
 }
 
+/* Found while writing tests/fuzz/fuzz_capytaine_nc: a DOF-name variable
+ * running along another dimension than its own (8 names for the 6
+ * radiating DOFs) made libnetcdf write 8 pointers into the reader's 6-entry
+ * array (heap overflow), and a `complex` label variable of 5 entries
+ * overflowed a 2-entry stack array. Both are now errors. A variable that
+ * declares more values than the file stores is refused before allocating. */
+static void test_fuzz_findings(void **state) {
+  (void)state;
+  static const char *const dofs[8] = {"Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw", "Surge", "Sway"};
+  static const char *const cplx[5] = {"re", "im", "re", "im", "re"};
+  char path[512];
+  for (int which = 0; which < 3; which++) {
+    snprintf(path, sizeof path, "%s/fuzz%d.nc", tmpdir, which);
+    int nc, dw, di, dr, dc, d8, d5, id;
+    NC_OK(nc_create(path, NC_NETCDF4 | NC_CLOBBER, &nc));
+    NC_OK(nc_def_dim(nc, "omega", which == 2 ? 1u << 24 : 1, &dw)); /* 2: declared, never written */
+    NC_OK(nc_def_dim(nc, "influenced_dof", 6, &di));
+    NC_OK(nc_def_dim(nc, "radiating_dof", 6, &dr));
+    NC_OK(nc_def_dim(nc, "complex", 2, &dc));
+    NC_OK(nc_def_dim(nc, "other", 8, &d8));
+    NC_OK(nc_def_dim(nc, "five", 5, &d5));
+    NC_OK(nc_def_var(nc, "omega", NC_DOUBLE, 1, &dw, &id));
+    if (which == 2) { /* chunked, no fill: the unwritten chunks take no space */
+      size_t chunk = 1024;
+      int old;
+      NC_OK(nc_set_fill(nc, NC_NOFILL, &old));
+      NC_OK(nc_def_var_chunking(nc, id, NC_CHUNKED, &chunk));
+    }
+    NC_OK(nc_enddef(nc));
+    double w = 1.0;
+    if (which != 2) NC_OK(nc_put_var_double(nc, id, &w));
+    NC_OK(nc_redef(nc));
+    put_strings(nc, "radiating_dof", which == 0 ? d8 : dr, which == 0 ? 8 : 6, dofs);
+    put_strings(nc, "influenced_dof", di, 6, dofs);
+    if (which == 1) put_strings(nc, "complex", d5, 5, cplx);
+    NC_OK(nc_close(nc));
+    char err[512] = "";
+    hd_hydro_db *db = hd_capytaine_read(path, 1025, 9.81, err, sizeof err);
+    printf("%s\n", err);
+    assert_null(db);
+    const char *want[3] = {"radiating_dof: 8 entries, expected 6", "complex: 5 entries, expected 2",
+                           "omega: declares 16777216 values, more than the file's"};
+    assert_non_null(strstr(err, want[which]));
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_one_body),
       cmocka_unit_test(test_two_bodies),
       cmocka_unit_test(test_errors),
+      cmocka_unit_test(test_fuzz_findings),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }
