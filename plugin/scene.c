@@ -40,6 +40,10 @@ static int compile_simulation(const sc *c, const hd_ynode *root, hd_model *m) {
       (rc = sc_get_number(c, s, p, "duration", 0.0, 0, &m->duration)) ||
       (rc = sc_get_number(c, s, p, "added_mass_probe_angle", 0.0, 1, &probe)))
     return rc;
+  if (m->duration > 0 && m->dt > m->duration)
+    return sc_fail(c, hd_ynode_get(s, "dt"), "simulation.dt",
+                   "%g s is longer than simulation.duration %g s (the run would be one step past its end)", m->dt,
+                   m->duration);
   m->probe_angle = probe * SC_DEG;
   /* Listed in hd_formulation and hd_fixed_joints order. */
   static const char *const forms[] = {"multibody", "single-body", NULL};

@@ -50,9 +50,11 @@ static int compile_barge(const sc *c, const hd_ynode *b, const char *path, hd_ba
         (rc = sc_get_vec(c, ch, kp, "size", 2, size)) ||
         (rc = sc_get_number(c, ch, kp, "wall", 0.0, 1, &wall)))
       return rc;
-    if (grid[0] < 1 || grid[1] < 1 || grid[0] != floor(grid[0]) || grid[1] != floor(grid[1])) {
+    if (!(grid[0] >= 1 && grid[1] >= 1 && grid[0] * grid[1] <= HD_BARGE_MAX_OPENINGS) ||
+        grid[0] != floor(grid[0]) || grid[1] != floor(grid[1])) {
       sc_sub(ip, kp, "grid");
-      return sc_fail(c, hd_ynode_get(ch, "grid"), ip, "expected two whole numbers >= 1 [nx, ny]");
+      return sc_fail(c, hd_ynode_get(ch, "grid"), ip, "expected two whole numbers >= 1 [nx, ny], nx ny <= %d",
+                     HD_BARGE_MAX_OPENINGS);
     }
     if (!(size[0] > 0) || !(size[1] > 0)) {
       sc_sub(ip, kp, "size");

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "hydrode/hd_error.h"
+#include "hydrode/hd_limits.h"
 #include "mooring/lumped.h"
 
 /* mooring: {line_types: [...], lines: [...], seabed: {...}}: catenary or
@@ -103,7 +104,8 @@ int hd_scene_compile_mooring(const sc *c, const hd_ynode *root, hd_model *m) {
         (rc = sc_get_number(c, t, tp, "EA", 0.0, 1, &d->EA)) ||
         (rc = sc_get_number(c, t, tp, "seabed_friction", 0.0, 0, &d->friction)))
       return rc;
-    double segs = ld.N, onodes = 0;
+    double onodes = 0;
+    d->segments = ld.N;
     int model = 0;
     d->friction_transverse = d->friction;
     d->friction_speed = ld.fric_vel;
@@ -122,7 +124,7 @@ int hd_scene_compile_mooring(const sc *c, const hd_ynode *root, hd_model *m) {
         (rc = sc_get_number(c, t, tp, "seabed_friction_speed", 0.0, 1, &d->friction_speed)) ||
         (rc = sc_get_number(c, l, ip, "time_step", 0.0, 0, &d->time_step)) ||
         (rc = sc_get_choice(c, l, ip, "model", models, "catenary or lumped", &model)) ||
-        (rc = sc_get_number(c, l, ip, "segments", 1.0, 0, &segs)) ||
+        (rc = sc_get_int(c, l, ip, "segments", 1, HD_MAX_SEGMENTS, &d->segments)) ||
         (rc = sc_get_number(c, l, ip, "output_nodes", 0.0, 0, &onodes)))
       return rc;
     if (onodes != floor(onodes) || onodes == 1 || onodes > 1000) {
@@ -131,12 +133,7 @@ int hd_scene_compile_mooring(const sc *c, const hd_ynode *root, hd_model *m) {
                      "must be 0 or a whole number from 2 to 1000");
     }
     d->output_nodes = (int)onodes;
-    if (segs != floor(segs)) {
-      sc_sub(kp, ip, "segments");
-      return sc_fail(c, hd_ynode_get(l, "segments"), kp, "must be a whole number");
-    }
     d->lumped = model;
-    d->segments = (int)segs;
     d->seabed_k = kb;
     d->seabed_c = cbt;
     d->seabed_contact = contact;

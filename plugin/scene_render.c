@@ -35,22 +35,6 @@ void hd_render_def_free(hd_render_def *d) {
   free(d);
 }
 
-/* An integer in [lo, hi] under key (optional). */
-static int get_int(const sc *c, const hd_ynode *map, const char *path, const char *key, int lo, int hi,
-                   int *out) {
-  const hd_ynode *n = hd_ynode_get(map, key);
-  char kp[SC_PATH];
-  double v;
-  int rc;
-  if (!n) return 0;
-  sc_sub(kp, path, key);
-  if ((rc = sc_as_number(c, n, kp, &v))) return rc;
-  if (v != floor(v)) return sc_fail(c, n, kp, "expected an integer, got %s", n->text);
-  if (v < lo || v > hi) return sc_fail(c, n, kp, "must be in %d .. %d, got %g", lo, hi, v);
-  *out = (int)v;
-  return 0;
-}
-
 static int compile_formats(const sc *c, const hd_ynode *f, hd_render_def *d) {
   static const char *const names[] = {"png", "mp4", "vtk", NULL};
   const char *p = "render.formats";
@@ -135,7 +119,7 @@ static int compile_ocean(const sc *c, const hd_ynode *o, hd_render_def *d) {
   int rc;
   if ((rc = sc_check_map(c, o, p)) || (rc = sc_check_keys(c, o, p, keys)) ||
       (rc = sc_get_number(c, o, p, "radius", 50.0, 0, &d->ocean_radius)) ||
-      (rc = get_int(c, o, p, "rings", 8, 1024, &d->rings)) || (rc = get_int(c, o, p, "sectors", 8, 1024, &d->sectors)))
+      (rc = sc_get_int(c, o, p, "rings", 8, 1024, &d->rings)) || (rc = sc_get_int(c, o, p, "sectors", 8, 1024, &d->sectors)))
     return rc;
   return 0;
 }
@@ -236,7 +220,7 @@ static int compile_shape(const sc *c, const hd_ynode *s, const char *p, const hd
     if ((rc = sc_check_keys(c, kn, kp, rkeys)) || (rc = need_vec(c, kn, kp, "apex", sh->apex)) ||
         (rc = sc_get_vec(c, kn, kp, "axis", 3, sh->axis)) || (rc = unit_vec(c, kn, kp, "axis", sh->axis)) ||
         (rc = sc_require(c, kn, kp, "radius")) || (rc = sc_get_number(c, kn, kp, "radius", 0.0, 1, &sh->radius)) ||
-        (rc = get_int(c, kn, kp, "blades", 1, 6, &sh->blades)))
+        (rc = sc_get_int(c, kn, kp, "blades", 1, 6, &sh->blades)))
       return rc;
     sh->hub_radius = 0.025 * sh->radius;
     sh->chord = 0.075 * sh->radius;
@@ -281,9 +265,9 @@ int hd_scene_compile_render(const sc *c, const hd_ynode *root, hd_model *m) {
   *d = hd_render_default();
   d->enabled = 1;
   m->render = d; /* owned by the model from here, freed with it on failure too */
-  if ((rc = get_int(c, r, p, "width", 16, 4096, &d->width)) || (rc = get_int(c, r, p, "height", 16, 4096, &d->height)) ||
+  if ((rc = sc_get_int(c, r, p, "width", 16, 4096, &d->width)) || (rc = sc_get_int(c, r, p, "height", 16, 4096, &d->height)) ||
       (rc = sc_get_number(c, r, p, "fps", 0.0, 1, &d->fps)) ||
-      (rc = get_int(c, r, p, "antialias", 1, 3, &d->antialias)))
+      (rc = sc_get_int(c, r, p, "antialias", 1, 3, &d->antialias)))
     return rc;
   if (d->width % 2 || d->height % 2)
     return sc_fail(c, hd_ynode_get(r, d->width % 2 ? "width" : "height"), d->width % 2 ? "render.width" : "render.height",

@@ -218,7 +218,7 @@ static int compile_aero(const sc *c, const hd_ynode *t, hd_turbine_def *d) {
                           &def.drag_in_induction)) ||
       (rc = sc_get_choice(c, n, path, "skewed_wake", flags, "true or false", &def.skew)))
     return rc;
-  if (blades != (int)blades || blades > 3) {
+  if (blades > 3 || blades != floor(blades)) {
     const hd_ynode *b = hd_ynode_get(n, "blades");
     return sc_fail(c, b, "turbine.aero.blades", "must be 1, 2 or 3, got %g", blades);
   }

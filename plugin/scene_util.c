@@ -175,6 +175,22 @@ int sc_get_number(const sc *c, const hd_ynode *map, const char *path, const char
   return 0;
 }
 
+/* Optional whole number in [lo, hi] under `key` (checked before any cast). */
+int sc_get_int(const sc *c, const hd_ynode *map, const char *path, const char *key, int lo, int hi,
+               int *out) {
+  const hd_ynode *n = hd_ynode_get(map, key);
+  char kp[SC_PATH];
+  double v;
+  int rc;
+  if (!n) return 0;
+  sc_sub(kp, path, key);
+  if ((rc = sc_as_number(c, n, kp, &v))) return rc;
+  if (v != floor(v)) return sc_fail(c, n, kp, "expected an integer, got %s", n->text);
+  if (v < lo || v > hi) return sc_fail(c, n, kp, "must be in %d .. %d, got %g", lo, hi, v);
+  *out = (int)v;
+  return 0;
+}
+
 /* ---- lists and matrices -------------------------------------------------- */
 
 /* Reads a flat list of numbers or a list of equal-length lists of numbers
@@ -309,6 +325,33 @@ int sc_is_spd3(const double *a) {
   return 1;
 }
 
+/* Eigenvalues of a symmetric 3x3 matrix (row-major), ascending: the
+ * trigonometric solution of the characteristic cubic (Smith 1961). */
+static void sym3_eigenvalues(const double *a, double *e) {
+  double p1 = a[1] * a[1] + a[2] * a[2] + a[5] * a[5];
+  double q = (a[0] + a[4] + a[8]) / 3;
+  if (p1 == 0) {
+    e[0] = a[0], e[1] = a[4], e[2] = a[8];
+  } else {
+    double p2 = (a[0] - q) * (a[0] - q) + (a[4] - q) * (a[4] - q) + (a[8] - q) * (a[8] - q) + 2 * p1;
+    double p = sqrt(p2 / 6), b[9];
+    for (int i = 0; i < 9; i++) b[i] = (a[i] - (i % 4 == 0 ? q : 0)) / p;
+    double det = b[0] * (b[4] * b[8] - b[5] * b[7]) - b[1] * (b[3] * b[8] - b[5] * b[6]) +
+                 b[2] * (b[3] * b[7] - b[4] * b[6]);
+    double r = det / 2, phi = r <= -1 ? M_PI / 3 : r >= 1 ? 0 : acos(r) / 3;
+    e[2] = q + 2 * p * cos(phi);
+    e[0] = q + 2 * p * cos(phi + 2 * M_PI / 3);
+    e[1] = 3 * q - e[0] - e[2];
+  }
+  for (int i = 0; i < 2; i++) /* ascending */
+    for (int j = 0; j < 2 - i; j++)
+      if (e[j] > e[j + 1]) {
+        double t = e[j];
+        e[j] = e[j + 1];
+        e[j + 1] = t;
+      }
+}
+
 int sc_get_inertia(const sc *c, const hd_ynode *body, const char *path, double *out) {
   const hd_ynode *n = hd_ynode_get(body, "inertia");
   char kp[SC_PATH];
@@ -317,6 +360,20 @@ int sc_get_inertia(const sc *c, const hd_ynode *body, const char *path, double *
   if (rc) return rc;
   if (sc_symmetrise(out, 3) || !sc_is_spd3(out))
     return sc_fail(c, n, kp, "not symmetric positive definite");
+  /* A real body's principal moments satisfy I1 + I2 >= I3 (the difference is
+   * 2 int z^2 dm >= 0); a flat body is at equality, and published values are
+   * rounded (the ITI barge's 7.269e8 + 7.269e8 is 1.4538e9 < 1.4539e9), hence
+   * the 0.1 % allowance. */
+  double e[3];
+  sym3_eigenvalues(out, e);
+  for (int k = 0; k < 3; k++) {
+    double a = e[(k + 1) % 3], b = e[(k + 2) % 3];
+    if (a + b < e[k] * (1 - 1e-3))
+      return sc_fail(c, n, kp,
+                     "principal moments %.6g, %.6g, %.6g kg m^2 break the triangle inequality (%.6g + %.6g < "
+                     "%.6g): no mass distribution has them",
+                     e[0], e[1], e[2], a, b, e[k]);
+  }
   return 0;
 }
 

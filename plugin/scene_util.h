@@ -38,6 +38,8 @@ int sc_as_choice(const sc *c, const hd_ynode *n, const char *path, const char *w
                  const char *const *choices, const char *expected, int *out);
 int sc_get_choice(const sc *c, const hd_ynode *map, const char *path, const char *key,
                   const char *const *choices, const char *expected, int *out);
+int sc_get_int(const sc *c, const hd_ynode *map, const char *path, const char *key, int lo, int hi,
+               int *out);
 int sc_get_number(const sc *c, const hd_ynode *map, const char *path, const char *key, double lo,
                   int strict, double *out);
 int sc_as_numbers(const sc *c, const hd_ynode *n, const char *path, double *out, int cap,

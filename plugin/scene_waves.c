@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "hydrode/hd_error.h"
+#include "hydrode/hd_limits.h"
 #include "hydro/table_io.h"
 #include "hydro/waves.h"
 
@@ -29,7 +30,7 @@ int hd_scene_compile_waves(const sc *c, const hd_ynode *root, hd_model *m) {
     return rc;
   hd_waves_def d = hd_waves_default();
   int kind = 0, bin = 0;
-  double heading = 0, phase = 0, ncomp = d.ncomp, seed = (double)d.seed;
+  double heading = 0, phase = 0, seed = (double)d.seed;
   if ((rc = sc_get_choice(c, w, p, "type", kinds,
                           "none, regular, jonswap, pierson-moskowitz, spectrum or elevation",
                           &kind)) ||
@@ -43,7 +44,7 @@ int hd_scene_compile_waves(const sc *c, const hd_ynode *root, hd_model *m) {
       (rc = sc_get_number(c, w, p, "gamma", 0.0, 1, &d.gamma)) ||
       (rc = sc_get_number(c, w, p, "omega_min", 0.0, 1, &d.w_min)) ||
       (rc = sc_get_number(c, w, p, "omega_max", 0.0, 1, &d.w_max)) ||
-      (rc = sc_get_number(c, w, p, "components", 1.0, 0, &ncomp)) ||
+      (rc = sc_get_int(c, w, p, "components", 1, HD_MAX_WAVE_COMPONENTS, &d.ncomp)) ||
       (rc = sc_get_number(c, w, p, "seed", 0.0, 0, &seed)) ||
       (rc = sc_get_number(c, w, p, "ramp", 0.0, 0, &d.ramp)))
     return rc;
@@ -53,15 +54,13 @@ int hd_scene_compile_waves(const sc *c, const hd_ynode *root, hd_model *m) {
   d.bins = (hd_wave_bins)bin;
   d.heading = heading * SC_DEG;
   d.phase = phase * SC_DEG;
-  d.ncomp = (int)ncomp;
-  d.seed = (uint64_t)seed;
   d.depth = m->water_depth;
   d.g = m->g;
-  if (ncomp != floor(ncomp) || seed != floor(seed)) {
-    sc_sub(kp, p, ncomp != floor(ncomp) ? "components" : "seed");
-    return sc_fail(c, hd_ynode_get(w, ncomp != floor(ncomp) ? "components" : "seed"), kp,
-                   "must be a whole number");
+  if (seed != floor(seed) || seed >= 1.8e19) { /* checked before the cast to 64 bits */
+    sc_sub(kp, p, "seed");
+    return sc_fail(c, hd_ynode_get(w, "seed"), kp, "must be a whole number below 1.8e19");
   }
+  d.seed = (uint64_t)seed;
   int spectral = d.kind == HD_WAVES_JONSWAP || d.kind == HD_WAVES_PM;
   const char *need = d.kind == HD_WAVES_REGULAR ? "period" : spectral ? "tp" : NULL;
   if (need && (rc = sc_require(c, w, p, need))) return rc;

@@ -6,7 +6,7 @@
  * error whose message gives the size asked for and the limit, never an
  * attempt to allocate it. The limits are far above any real model (docs/
  * scene-reference.md lists them with the keys they bound); a build may raise
- * them with -D. */
+ * the first two with -D. */
 #ifndef HYDRODE_HD_LIMITS_H
 #define HYDRODE_HD_LIMITS_H
 
@@ -22,5 +22,9 @@
 #ifndef HD_MAX_PANELS
 #define HD_MAX_PANELS 1000000
 #endif
+
+/* Scene counts (docs/scene-reference.md). */
+#define HD_MAX_WAVE_COMPONENTS 100000 /* waves.components */
+#define HD_MAX_SEGMENTS 10000         /* mooring.lines[].segments of a lumped line */
 
 #endif

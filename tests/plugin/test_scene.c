@@ -406,6 +406,21 @@ static void test_inline_errors(void **state) {
        "simulation.added_mass_probe_angle: must be > 0, got 0"},
       {"simulation: {dt: 1, duration: 1}\nenvironment: {g: -9.8}\nbodies: [{name: a, mass: 1, inertia: [1,1,1]}]\n",
        "environment.g: must be >= 0, got -9.8"},
+      /* issue 21: dt larger than the duration ran one 100 s step (heave -2982 m, exit 0) */
+      {"simulation: {dt: 100, duration: 10}\nbodies: [{name: a, mass: 1, inertia: [1,1,1]}]\n",
+       "1:18: simulation.dt: 100 s is longer than simulation.duration 10 s"},
+      /* issue 21: an inertia breaking the triangle inequality was accepted */
+      {"simulation: {dt: 1, duration: 1}\nbodies: [{name: a, mass: 1, inertia: [1, 1, 3]}]\n",
+       "bodies[0].inertia: principal moments 1, 1, 3 kg m^2 break the triangle inequality (1 + 1 < 3)"},
+      {"simulation: {dt: 1, duration: 1}\nbodies: [{name: a, mass: 1, inertia: [1, 1, 3, 0.2, 0, 0]}]\n",
+       "bodies[0].inertia: principal moments 0.8, 1.2, 3 kg m^2 break"},
+      /* counts bounded before any cast or allocation: waves.components: 1e8 took 60 s and 1.9 GB */
+      {"simulation: {dt: 1, duration: 1}\nwaves: {type: jonswap, hs: 1, tp: 8, components: 100000000}\n"
+       "bodies: [{name: a, mass: 1, inertia: [1,1,1]}]\n",
+       "2:50: waves.components: must be in 1 .. 100000, got 1e+08"},
+      {"simulation: {dt: 1, duration: 1}\nwaves: {type: jonswap, hs: 1, tp: 8, seed: 1e300}\n"
+       "bodies: [{name: a, mass: 1, inertia: [1,1,1]}]\n",
+       "waves.seed: must be a whole number below 1.8e19"},
   };
   for (size_t i = 0; i < sizeof scenes / sizeof *scenes; i++) {
     err[0] = '\0';
