@@ -66,7 +66,13 @@ static void put_string_attr(hid_t obj, const char *text) {
 }
 
 static void build(const char *file, fz_stream *s) {
-  hid_t f = H5Fcreate(file, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  /* built in memory and written once at close, with the newest format's
+   * compact metadata: the recipe's file costs little next to the read */
+  hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_fapl_core(fapl, 1 << 16, 1);
+  H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);
+  hid_t f = H5Fcreate(file, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  H5Pclose(fapl);
   if (f < 0) abort();
   double *v = malloc(MAX_VALUES * sizeof *v);
   if (!v) abort();

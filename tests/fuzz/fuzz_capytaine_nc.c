@@ -3,9 +3,10 @@
  * recipe the harness turns into a NetCDF file with libnetcdf.
  *
  * Recipe:
- *   u8 format (even: NetCDF-4, odd: classic; strings need NetCDF-4),
+ *   u8 format (multiple of 4: NetCDF-4, else classic, several times faster
+ *     to make; strings need NetCDF-4 and become chars in a classic file),
  *   NDIMS x u8 dimension lengths (via LENS) of omega, wave_direction,
- *     influenced_dof, radiating_dof, complex, water_depth,
+ *     influenced_dof, radiating_dof, complex, water_depth, name_length,
  *   u8 count of variables (1 + u8 % 16), each: u8 name (VARS), u8 type (0-3
  *   double, 4 int, 5 char, 6 string), u8 rank (0..4), rank x u8 dimension
  *   (index into the dimensions);
@@ -23,8 +24,8 @@
 #include "hydro/hydro_db.h"
 
 static const char *const DIMNAMES[] = {"omega", "wave_direction", "influenced_dof", "radiating_dof",
-                                       "complex", "water_depth"};
-#define NDIMS 6
+                                       "complex", "water_depth", "name_length"};
+#define NDIMS 7
 static const size_t LENS[] = {1, 2, 3, 6, 12, 0, 4, 5, 7, 18, 8, 1u << 16, 1u << 24};
 #define NLEN (sizeof LENS / sizeof LENS[0])
 static const char *const VARS[] = {"omega", "wave_direction", "influenced_dof", "radiating_dof",
@@ -39,8 +40,9 @@ static const char *const WORDS[] = {"Surge", "Sway", "Heave", "Roll", "Pitch", "
 #define MAX_VALUES 4096
 
 static void build(const char *file, fz_stream *s) {
-  int classic = fz_u8(s) & 1, nc;
+  int classic = fz_u8(s) % 4 != 0, nc, old;
   if (nc_create(file, NC_CLOBBER | (classic ? 0 : NC_NETCDF4), &nc) != NC_NOERR) abort();
+  nc_set_fill(nc, NC_NOFILL, &old); /* declared, unwritten values take no time (and, classic, no space) */
   int dim[NDIMS];
   size_t len[NDIMS];
   for (int d = 0; d < NDIMS; d++) {
@@ -159,18 +161,18 @@ int main(int argc, char **argv) {
     return 1;
   }
   const int n = db->ndof, kw[3] = {0, db->nw / 2, db->nw - 1};
-  enum { D_W, D_H, D_I, D_R, D_C, D_DEPTH };
-  putchar(0); /* NetCDF-4 */
-  const size_t lens[NDIMS] = {3, 1, 6, 6, 2, 1};
+  enum { D_W, D_H, D_I, D_R, D_C, D_DEPTH, D_NAME };
+  putchar(1); /* classic */
+  const size_t lens[NDIMS] = {3, 1, 6, 6, 2, 1, 12};
   for (int d = 0; d < NDIMS; d++) putchar(len_code(lens[d]));
   putchar(12 - 1); /* variables */
   struct {
     int name, type, rank, dims[4];
   } vars[12] = {{0, 0, 1, {D_W}},
                 {1, 0, 1, {D_H}},
-                {2, 6, 1, {D_I}},
-                {3, 6, 1, {D_R}},
-                {4, 6, 1, {D_C}},
+                {2, 5, 2, {D_I, D_NAME}},
+                {3, 5, 2, {D_R, D_NAME}},
+                {4, 5, 2, {D_C, D_NAME}},
                 {5, 0, 3, {D_W, D_R, D_I}},
                 {6, 0, 3, {D_W, D_R, D_I}},
                 {7, 0, 4, {D_C, D_W, D_H, D_I}},
