@@ -149,6 +149,7 @@ add_executable(hydrode_cli
   app/cmd_run.c
   app/progress.c
   app/parse.c
+  app/sanity.c
   app/decay.c
   app/cmd_decay.c
   app/cmd_hydro_info.c

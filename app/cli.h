@@ -34,6 +34,12 @@ int app_parse_list(const char *text, double *out, int cap);
 /* 1 when path names a mesh file (.gdf or .stl, any case) rather than a scene. */
 int app_is_mesh_file(const char *path);
 
+/* app/sanity.c: print the model's load warnings and, unless the scene starts
+ * at its static equilibrium, a warning for each floating body whose
+ * equilibrium is far (2 m, 5 deg) from the undisplaced pose. */
+struct hd_model;
+void app_warn_scene(const struct hd_model *m);
+
 /* `hydrode run`: returns an APP_EXIT_* code. */
 int app_run(const app_args *a);
 

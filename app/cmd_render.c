@@ -76,6 +76,7 @@ int app_render(const app_args *a) {
     hd_model_free(m);
     return APP_EXIT_INPUT;
   }
+  app_warn_scene(m);
   hd_sim *sim = hd_sim_create(m, err, sizeof err);
   if (!sim) {
     app_report(a->scene, err);

@@ -96,6 +96,7 @@ int app_run(const app_args *a) {
     app_report(a->scene, err);
     return APP_EXIT_INPUT;
   }
+  app_warn_scene(m);
   hd_sim *sim = hd_sim_create(m, err, sizeof err);
   if (!sim) {
     app_report(a->scene, err);

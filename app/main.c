@@ -136,6 +136,7 @@ static int cmd_check(const app_args *a) {
   int code = open_scene(a, &m, &sim);
   if (code != APP_EXIT_OK)
     return code;
+  app_warn_scene(m);
   char err[2048];
   int nsel = hd_output_select(sim, NULL, 0, err, sizeof err);
   if (nsel < 0) {

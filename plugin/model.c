@@ -128,6 +128,8 @@ hd_model *hd_model_load(const char *path, const char *const *overrides, int nove
 
 void hd_model_free(hd_model *m) {
   if (!m) return;
+  for (int i = 0; i < m->nwarning; i++) free(m->warning[i]);
+  free(m->warning);
   for (int i = 0; m->output.patterns && i < m->output.npattern; i++) free(m->output.patterns[i]);
   free(m->output.patterns);
   free(m->output.pattern_line);

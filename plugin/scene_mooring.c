@@ -10,6 +10,35 @@
 #include "hydrode/hd_limits.h"
 #include "mooring/lumped.h"
 
+/* Most a line may have to stretch to reach its fairlead at the initial pose:
+ * 10 %, beyond the breaking strain of chain, wire and polyester. */
+#define LINE_MAX_STRAIN 0.10
+
+/* A line too short for its span (it would have to stretch beyond any mooring
+ * material) is an error; one longer than the seabed run plus the rise it
+ * needs is a warning (the rest lies slack). The fairlead is taken at the
+ * body's initial displacement (translation; the rotation moves it little). */
+static int check_length(const sc *c, hd_model *m, const hd_line_def *d, const hd_ynode *at, const char *ip) {
+  const double *t = m->body[d->body].disp0;
+  double f[3] = {d->fairlead[0] + t[0], d->fairlead[1] + t[1], d->fairlead[2] + t[2]};
+  double dx = f[0] - d->anchor[0], dy = f[1] - d->anchor[1], dz = f[2] - d->anchor[2];
+  double span = sqrt(dx * dx + dy * dy + dz * dz), reach = hypot(dx, dy) + fabs(dz);
+  char kp[SC_PATH];
+  sc_sub(kp, ip, "length");
+  if (d->length * (1 + LINE_MAX_STRAIN) < span)
+    return sc_fail(c, at, kp,
+                   "line '%s': %.4g m is %.4g m shorter than the %.4g m from its anchor to its fairlead: it would "
+                   "stretch %.0f %% (%.3g N at EA %.3g N), more than the %.0f %% any mooring material takes",
+                   d->name, d->length, span - d->length, span, 100 * (span / d->length - 1),
+                   d->EA * (span / d->length - 1), d->EA, 100 * LINE_MAX_STRAIN);
+  if (d->length > reach * 1.001)
+    return sc_warn(c, m, at, kp,
+                   "line '%s': %.4g m is %.4g m longer than the %.4g m it needs to run along the seabed and rise "
+                   "to its fairlead (horizontal %.4g m + vertical %.4g m): the rest lies slack",
+                   d->name, d->length, d->length - reach, reach, hypot(dx, dy), fabs(dz));
+  return 0;
+}
+
 /* mooring: {line_types: [...], lines: [...], seabed: {...}}: catenary or
  * lumped-mass lines. */
 int hd_scene_compile_mooring(const sc *c, const hd_ynode *root, hd_model *m) {
@@ -138,6 +167,7 @@ int hd_scene_compile_mooring(const sc *c, const hd_ynode *root, hd_model *m) {
     d->seabed_c = cbt;
     d->seabed_contact = contact;
     d->anchor_on_seabed = fabs(d->anchor[2] + m->water_depth) <= 1e-6 * m->water_depth;
+    if ((rc = check_length(c, m, d, hd_ynode_get(l, "length"), ip))) return rc;
     m->nline++;
   }
   return 0;

@@ -25,6 +25,21 @@ int sc_fail(const sc *c, const hd_ynode *at, const char *path, const char *fmt, 
   return HD_ESCENE;
 }
 
+int sc_warn(const sc *c, hd_model *m, const hd_ynode *at, const char *path, const char *fmt, ...) {
+  char what[768], line[1280];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(what, sizeof what, fmt, ap);
+  va_end(ap);
+  snprintf(line, sizeof line, "%s:%d:%d: %s: %s", c->file, at->line, at->col, path, what);
+  char **w = realloc(m->warning, sizeof *w * (size_t)(m->nwarning + 1));
+  if (!w) return sc_nomem(c);
+  m->warning = w;
+  if (!(w[m->nwarning] = malloc(strlen(line) + 1))) return sc_nomem(c);
+  memcpy(w[m->nwarning++], line, strlen(line) + 1);
+  return 0;
+}
+
 int sc_nomem(const sc *c) {
   if (c->err && c->errlen) snprintf(c->err, c->errlen, "%s: out of memory", c->file);
   return HD_ENOMEM;

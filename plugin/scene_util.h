@@ -23,6 +23,10 @@ typedef struct sc {
 } sc;
 
 int sc_fail(const sc *c, const hd_ynode *at, const char *path, const char *fmt, ...);
+/* A finding that does not stop the load, kept in m->warning in sc_fail's
+ * form. 0, or HD_ENOMEM. */
+int sc_warn(const sc *c, hd_model *m, const hd_ynode *at, const char *path, const char *fmt, ...)
+    __attribute__((format(printf, 5, 6)));
 int sc_nomem(const sc *c);
 void sc_sub(char *out, const char *parent, const char *key);
 void sc_subi(char *out, const char *parent, int i);

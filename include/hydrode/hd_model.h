@@ -207,6 +207,12 @@ typedef struct hd_model {
 
   struct hd_render_def *render;  /* the render: block (owned), NULL when the scene has none */
   struct hd_mesh_set *meshes;    /* panel meshes of hydro.mesh blocks (owned), NULL when none */
+
+  /* Findings of the scene's sanity checks that do not stop the load (e.g. a
+   * mooring line far longer than it needs), each "FILE:LINE:COL: key.path:
+   * what" with numbers; the CLI prints them. Owned. */
+  int nwarning;
+  char **warning;
 } hd_model;
 
 /* Load and validate a scene file. `overrides` is an array of "key.path=value"

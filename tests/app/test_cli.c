@@ -161,6 +161,29 @@ static void test_bad_override(void **state) {
   rmtree(dir);
 }
 
+/* Issue 21: a floating body far from its static equilibrium (here the box's
+ * mass doubled: 5 m of sinkage) ran without a word. run and check now warn
+ * with the numbers; at equilibrium (the scene as shipped) they do not. */
+static void test_equilibrium_warning(void **state) {
+  (void)state;
+  char dir[2048], args[4096];
+  tmpdir(dir, sizeof dir);
+  const char *restoring = "--set 'bodies[0].hydro.stiffness=[1e5, 1e5, 1.005182e6, 7.120108e6, 7.120108e6, 1e5]'";
+  snprintf(args, sizeof args, "check '%s/box_heave.yaml' %s --set bodies[0].mass=1.025e6", HD_TEST_SCENES, restoring);
+  cli_result r = run_cli(dir, args);
+  printf("%s", r.err);
+  assert_int_equal(r.code, 0);
+  assert_non_null(strstr(r.err, "warning: "));
+  assert_non_null(strstr(r.err, "body 'box': its static equilibrium is 5 m heave from the scene's undisplaced pose"));
+  result_free(&r);
+  snprintf(args, sizeof args, "check '%s/box_heave.yaml' %s", HD_TEST_SCENES, restoring);
+  r = run_cli(dir, args);
+  assert_int_equal(r.code, 0);
+  assert_null(strstr(r.err, "warning"));
+  result_free(&r);
+  rmtree(dir);
+}
+
 /* ---- (d) the channel list ------------------------------------------------ */
 
 static void test_channels(void **state) {
@@ -295,6 +318,7 @@ int main(void) {
       cmocka_unit_test(test_bad_scenes),
       cmocka_unit_test(test_run_box_heave),
       cmocka_unit_test(test_bad_override),
+      cmocka_unit_test(test_equilibrium_warning),
       cmocka_unit_test(test_channels),
       cmocka_unit_test(test_unstable_scene),
   };

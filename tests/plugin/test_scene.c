@@ -418,6 +418,12 @@ static void test_inline_errors(void **state) {
       {"simulation: {dt: 1, duration: 1}\nwaves: {type: jonswap, hs: 1, tp: 8, components: 100000000}\n"
        "bodies: [{name: a, mass: 1, inertia: [1,1,1]}]\n",
        "2:50: waves.components: must be in 1 .. 100000, got 1e+08"},
+      /* issue 21: lines too short for their span by 120 m gave 222 MN and 32 m of sinkage, exit 0 */
+      {"simulation: {dt: 1, duration: 1}\nenvironment: {water_depth: 150}\nbodies: [{name: a, mass: 1, inertia: [1,1,1]}]\n"
+       "mooring:\n  line_types: [{name: chain, diameter: 0.0809, mass_per_length: 130.403, EA: 5.89e8}]\n"
+       "  lines:\n    - {type: chain, body: a, fairlead: [20, 20, -4], anchor: [386.92, 171.98, -150], length: 353.312}\n",
+       "7:94: mooring.lines[0].length: line 'line1': 353.3 m is 69.82 m shorter than the 423.1 m from its anchor to its "
+       "fairlead: it would stretch 20 % (1.16e+08 N at EA 5.89e+08 N)"},
       {"simulation: {dt: 1, duration: 1}\nwaves: {type: jonswap, hs: 1, tp: 8, seed: 1e300}\n"
        "bodies: [{name: a, mass: 1, inertia: [1,1,1]}]\n",
        "waves.seed: must be a whole number below 1.8e19"},
@@ -432,6 +438,32 @@ static void test_inline_errors(void **state) {
     if (!strstr(err, scenes[i][1]))
       fail_msg("scene %zu:\n  message: %s\n  expected: %s", i, err, scenes[i][1]);
   }
+}
+
+/* A line far longer than its seabed run and rise loads, with a warning that
+ * names it and gives the numbers; one that fits has none. */
+static void test_mooring_length_warning(void **state) {
+  (void)state;
+  char err[512] = "";
+  const char *fmt = "simulation: {dt: 1, duration: 1}\nenvironment: {water_depth: 150}\n"
+                    "bodies: [{name: a, mass: 1, inertia: [1,1,1]}]\n"
+                    "mooring:\n  line_types: [{name: chain, diameter: 0.0809, mass_per_length: 130.403, EA: 5.89e8}]\n"
+                    "  lines:\n    - {type: chain, body: a, fairlead: [20, 20, -4], anchor: [386.92, 171.98, -150], "
+                    "length: %s}\n";
+  char text[1024];
+  snprintf(text, sizeof text, fmt, "1473.312");
+  hd_model *m = parse(text, NULL, 0, err, sizeof err);
+  assert_non_null(m);
+  assert_int_equal(m->nwarning, 1);
+  printf("%s\n", m->warning[0]);
+  assert_non_null(strstr(m->warning[0], "7:94: mooring.lines[0].length: line 'line1': 1473 m is 930.2 m longer than "
+                                        "the 543.2 m it needs"));
+  hd_model_free(m);
+  snprintf(text, sizeof text, fmt, "473.312");
+  m = parse(text, NULL, 0, err, sizeof err);
+  assert_non_null(m);
+  assert_int_equal(m->nwarning, 0);
+  hd_model_free(m);
 }
 
 static void test_inline_accepts(void **state) {
@@ -551,6 +583,7 @@ int main(void) {
       cmocka_unit_test(test_box_heave_values),
       cmocka_unit_test(test_two_body_values),
       cmocka_unit_test(test_bad_scenes),
+      cmocka_unit_test(test_mooring_length_warning),
       cmocka_unit_test(test_override_values),
       cmocka_unit_test(test_override_errors),
       cmocka_unit_test(test_yaml_tree),
