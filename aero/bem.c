@@ -131,6 +131,8 @@ static int bem_compute(const void *self, const hd_aero_input *in, hd_aero_output
     phi_out[k] = NAN;
   double cb = cos(m->precone), sb = sin(m->precone);
   double F[3] = {0, 0, 0}, M[3] = {0, 0, 0};
+  hd_blade_root_loads blade_root;
+  memset(&blade_root, 0, sizeof blade_root);
   int nb = m->par.nblade;
   for (int b = 0; b < nb; b++) {
     double psi = in->azimuth + 2.0 * M_PI * b / nb;
@@ -143,9 +145,14 @@ static int bem_compute(const void *self, const hd_aero_input *in, hd_aero_output
       en[k] = cb * xs[k] + sb * er[k];
     }
     double fprev[3] = {0, 0, 0}, mprev[3] = {0, 0, 0}, sprev = 0;
+    /* this blade's moment about its root (the point at the hub radius on
+     * the coned pitch axis), integrated like the rotor's */
+    double root[3], Mr[3] = {0, 0, 0}, mrprev[3] = {0, 0, 0};
+    for (int k = 0; k < 3; k++)
+      root[k] = m->par.r_hub * eb[k];
     for (int i = 0; i < m->nnode; i++) {
       const bem_node *nd = &m->node[i];
-      double rel[3], pos[3], vw[3], vb[3], fl[3] = {0, 0, 0}, ml[3] = {0, 0, 0};
+      double rel[3], pos[3], vw[3], vb[3], fl[3] = {0, 0, 0}, ml[3] = {0, 0, 0}, mr[3] = {0, 0, 0};
       for (int k = 0; k < 3; k++) {
         rel[k] = nd->s * eb[k] + nd->crv * en[k] - nd->swp * et[k];
         pos[k] = in->apex[k] + rel[k];
@@ -192,27 +199,39 @@ static int bem_compute(const void *self, const hd_aero_input *in, hd_aero_output
                    i + 1, nd->span, Vx, Vy);
           return HD_ENUMERIC;
         }
-        double mc[3];
-        for (int k = 0; k < 3; k++)
+        double mc[3], arm[3];
+        for (int k = 0; k < 3; k++) {
           fl[k] = st.fn * en[k] + st.ft * et[k];
+          arm[k] = rel[k] - root[k];
+        }
         cross(rel, fl, mc);
         for (int k = 0; k < 3; k++)
           ml[k] = mc[k] + st.mp * eb[k];
+        cross(arm, fl, mr);
+        for (int k = 0; k < 3; k++)
+          mr[k] += st.mp * eb[k];
       }
       if (i > 0) {
         double ds = nd->span - sprev;
         for (int k = 0; k < 3; k++) {
           F[k] += 0.5 * ds * (fl[k] + fprev[k]);
           M[k] += 0.5 * ds * (ml[k] + mprev[k]);
+          Mr[k] += 0.5 * ds * (mr[k] + mrprev[k]);
         }
       }
       memcpy(fprev, fl, sizeof fl);
       memcpy(mprev, ml, sizeof ml);
+      memcpy(mrprev, mr, sizeof mr);
       sprev = nd->span;
+    }
+    if (b < 3) {
+      blade_root.out_of_plane[b] = -dot(Mr, et);
+      blade_root.in_plane[b] = dot(Mr, en);
     }
   }
   memcpy(out->force, F, sizeof F);
   memcpy(out->moment, M, sizeof M);
+  out->blade_root = blade_root;
   out->torque = dot(M, xs);
   out->thrust = dot(F, xs);
   out->power = out->torque * in->rot_speed;

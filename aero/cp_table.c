@@ -395,6 +395,7 @@ void hd_cp_table_eval(const hd_cp_table *t, double tsr, double pitch_deg, double
 typedef struct table_rotor {
   hd_cp_table t;
   double R;
+  double r_hub; /* m, blade root from the apex (the blade-root moment estimate) */
   int nblade;
 } table_rotor;
 
@@ -417,6 +418,7 @@ static int table_compute(const void *self, const hd_aero_input *in, hd_aero_outp
   double ct, cq;
   hd_cp_table_eval(&s->t, tsr, th, NULL, &ct, &cq);
   hd_aero_disk_loads(in, s->R, U, ct, cq, out);
+  hd_aero_blade_root_share(out->thrust, out->torque, s->R, s->r_hub, s->nblade, &out->blade_root);
   if (!isfinite(out->torque) || !isfinite(out->thrust)) {
     snprintf(err, errlen, "table: non-finite loads at TSR %g, pitch %g deg", tsr, th);
     return HD_ENUMERIC;
@@ -455,6 +457,7 @@ int hd_aero_table_create(const hd_aero_def *def, hd_aero *out, char *err, size_t
     return rc;
   }
   s->R = def->radius;
+  s->r_hub = def->hub_radius;
   s->nblade = def->nblade;
   out->ops = &table_ops;
   out->self = s;

@@ -19,6 +19,8 @@
 
 #include <stddef.h>
 
+#include <hydrode/hd_turbine.h>
+
 /* Undisturbed wind velocity (m/s, inertial) at point x (m) and time t (s). */
 typedef void (*hd_wind_fn)(const void *wind, double t, const double x[3], double v[3]);
 
@@ -56,6 +58,8 @@ typedef struct hd_aero_output {
   double cp, ct, cq;      /* -, power, thrust and torque coefficients on the swept area */
   int unconverged;        /* BEM: blade elements where no induction solution was found (their
                              loads are then computed without induction); 0 for the disk models */
+  hd_blade_root_loads blade_root; /* N m, per blade (hd_turbine.h): BEM from its elements, the
+                             disk models an equal-share estimate (hd_aero_blade_root_share) */
 } hd_aero_output;
 
 typedef struct hd_aero_ops {

@@ -72,3 +72,14 @@ void hd_aero_disk_loads(const hd_aero_input *in, double R, double U, double ct, 
     out->moment[k] = out->torque * in->shaft[k];
   }
 }
+
+void hd_aero_blade_root_share(double thrust, double torque, double R, double r_hub, int nblade,
+                              hd_blade_root_loads *out) {
+  memset(out, 0, sizeof *out);
+  if (nblade < 1 || !(R > 0)) return;
+  int nb = nblade < 3 ? nblade : 3;
+  for (int b = 0; b < nb; b++) {
+    out->out_of_plane[b] = thrust / nblade * (2.0 * R / 3.0 - r_hub);
+    out->in_plane[b] = torque / nblade * (1.0 - 1.5 * r_hub / R);
+  }
+}

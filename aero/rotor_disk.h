@@ -26,4 +26,12 @@ double hd_aero_mean_pitch(const hd_aero_input *in, int nblade);
 void hd_aero_disk_loads(const hd_aero_input *in, double R, double U, double ct, double cq,
                         hd_aero_output *out);
 
+/* The disc models' estimate of the blade-root moments (hd_turbine.h): each
+ * of nblade blades carries 1/nblade of the thrust (N) and torque (N m) with
+ * loads growing linearly from the apex to the tip radius R (m), the optimum
+ * rotor's distribution, so that about the root at r_hub (m):
+ *   out_of_plane = T/B (2R/3 - r_hub),   in_plane = Q/B (1 - 3 r_hub/(2R)). */
+void hd_aero_blade_root_share(double thrust, double torque, double R, double r_hub, int nblade,
+                              hd_blade_root_loads *out);
+
 #endif

@@ -54,6 +54,7 @@ typedef struct seed_rotor {
   double c[7];
   double R;        /* m */
   double tsr_hold; /* - */
+  double r_hub;    /* m, blade root from the apex (the blade-root moment estimate) */
   int nblade;
 } seed_rotor;
 
@@ -79,6 +80,7 @@ static int seed_compute(const void *self, const hd_aero_input *in, hd_aero_outpu
   double cq = hd_seed_cp(s->c, th, t_eval) / t_eval;
   double ct = hd_seed_ct_from_cp(cq * tsr, NULL);
   hd_aero_disk_loads(in, s->R, U, ct, cq, out);
+  hd_aero_blade_root_share(out->thrust, out->torque, s->R, s->r_hub, s->nblade, &out->blade_root);
   if (!isfinite(out->torque) || !isfinite(out->thrust)) {
     snprintf(err, errlen, "seed_cp: non-finite loads at TSR %g, pitch %g deg", tsr, th);
     return HD_ENUMERIC;
@@ -114,6 +116,7 @@ int hd_aero_seed_create(const hd_aero_def *def, hd_aero *out, char *err, size_t 
   s->R = def->radius;
   s->tsr_hold = def->seed_tsr_hold;
   s->nblade = def->nblade;
+  s->r_hub = def->hub_radius;
   out->ops = &seed_ops;
   out->self = s;
   return 0;

@@ -97,6 +97,7 @@ int app_run(const app_args *a) {
     return APP_EXIT_INPUT;
   }
   app_warn_scene(m);
+  hd_model_set_output_dir(m, a->outdir);
   hd_sim *sim = hd_sim_create(m, err, sizeof err);
   if (!sim) {
     app_report(a->scene, err);

@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
 #include <hydrode/hd_error.h>
@@ -19,18 +20,23 @@ typedef void (*discon_fn)(float *avrSWAP, int *aviFAIL, const char *accINFILE, c
 
 struct hd_discon {
   char *path;      /* as given (for messages) */
+  char *open_path; /* what dlopen gets: the path, "./" prepended to a bare name */
   void *handle;
   discon_fn fn;
   hd_discon_def def;
   char *infile;    /* accINFILE */
+  char proc[128];  /* the exported function's name */
   char *root_name;
-  size_t n;        /* records in swap */
-  float *swap;
+  size_t n;        /* records in swap (always HD_DISCON_SWAP_SIZE_EXT) */
+  float *swap;     /* the last n records of `map`, right before its guard page */
+  void *map;       /* the mapping holding swap, then one inaccessible page */
+  size_t map_len;  /* bytes of map, guard page included */
   char outname[HD_DISCON_OUTNAME_LEN];
   char msg[HD_DISCON_MSG_LEN];         /* avcMSG of the last call */
   char message[HD_DISCON_MSG_LEN + 512]; /* last warning, with the path */
   int warnings;
   int status;      /* 0: next call is the first; 1: running; 2: finished */
+  int called;      /* the loaded copy has been called (a reset must load a fresh one) */
   int failed;
   char failure[HD_DISCON_MSG_LEN + 512];
   hd_turbine_meas last; /* for the final call */
@@ -41,6 +47,7 @@ hd_discon_def hd_discon_default(void) {
   hd_discon_def d;
   memset(&d, 0, sizeof d);
   d.isolate = 1;
+  d.extended = 1;
   d.air_density = 1.225;
   return d;
 }
@@ -97,6 +104,74 @@ static int copy_library(const char *src, char *dst, size_t dstlen, char *why, si
   return rc;
 }
 
+/* The swap array in its own mapping, its last record right before an
+ * inaccessible page: a library that reads or writes past record n faults at
+ * once instead of reading the heap (the extended interface's 3300 records are
+ * always there, whatever `extended` says, so no library can overrun them by
+ * reading its own idea of the interface). */
+static int map_swap(hd_discon *d) {
+  long page = sysconf(_SC_PAGESIZE);
+  if (page <= 0) page = 4096;
+  size_t bytes = d->n * sizeof(float), pages = (bytes + (size_t)page - 1) / (size_t)page;
+  d->map_len = (pages + 1) * (size_t)page;
+  void *m = mmap(NULL, d->map_len, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (m == MAP_FAILED) {
+    d->map = NULL;
+    return -1;
+  }
+  if (mprotect((char *)m + pages * (size_t)page, (size_t)page, PROT_NONE) != 0) {
+    munmap(m, d->map_len);
+    d->map = NULL;
+    return -1;
+  }
+  d->map = m;
+  d->swap = (float *)((char *)m + pages * (size_t)page - bytes);
+  return 0;
+}
+
+/* dlopen the library and find its function. With `fresh` (a reset) or when
+ * the library is already in the process (isolate), a private copy of the file
+ * is loaded, so that it starts with its own, untouched static data. */
+static int load(hd_discon *d, int fresh, void **handle, discon_fn *fn, char *err, size_t errlen) {
+  const char *lib = d->path, *proc = d->proc;
+  const char *p = d->open_path;
+  char copy[4096] = "";
+  dlerror();
+  if (d->def.isolate) {
+    void *h = fresh ? NULL : dlopen(p, RTLD_NOW | RTLD_LOCAL | RTLD_NOLOAD);
+    if (h) dlclose(h);
+    if (fresh || h) {
+      char why[256] = "";
+      if (copy_library(p, copy, sizeof copy, why, sizeof why)) {
+        if (err && errlen)
+          snprintf(err, errlen, "DISCON library '%s' is already loaded and a private copy could not be made: %s",
+                   lib, why);
+        return HD_EIO;
+      }
+      p = copy;
+    }
+  }
+  *handle = dlopen(p, RTLD_NOW | RTLD_LOCAL);
+  if (copy[0]) unlink(copy);
+  if (!*handle) {
+    const char *e = dlerror();
+    if (err && errlen)
+      snprintf(err, errlen, "DISCON library '%s' could not be loaded: %s", lib, e ? e : "unknown error");
+    return HD_EIO;
+  }
+  dlerror();
+  void *sym = dlsym(*handle, proc);
+  if (!sym) {
+    if (err && errlen) snprintf(err, errlen, "DISCON library '%s' does not export the function '%s'", lib, proc);
+    dlclose(*handle);
+    *handle = NULL;
+    return HD_EIO;
+  }
+  /* POSIX guarantees that a function pointer round-trips through void *. */
+  memcpy(fn, &sym, sizeof *fn);
+  return 0;
+}
+
 hd_discon *hd_discon_create(const hd_discon_def *def, char *err, size_t errlen) {
   if (!def || !def->library || !def->library[0]) {
     if (err && errlen) snprintf(err, errlen, "DISCON controller: no library given");
@@ -112,6 +187,10 @@ hd_discon *hd_discon_create(const hd_discon_def *def, char *err, size_t errlen) 
     set_err(err, errlen, "DISCON library '%s': %s", lib, "root name too long");
     return NULL;
   }
+  if (strlen(proc) >= sizeof ((hd_discon *)0)->proc) {
+    set_err(err, errlen, "DISCON library '%s': %s", lib, "procedure name too long");
+    return NULL;
+  }
   hd_discon *d = calloc(1, sizeof *d);
   if (!d) {
     set_err(err, errlen, "DISCON library '%s': %s", lib, "out of memory");
@@ -120,9 +199,9 @@ hd_discon *hd_discon_create(const hd_discon_def *def, char *err, size_t errlen) 
   d->def = *def;
   d->path = dupstr(lib);
   d->infile = dupstr(def->infile ? def->infile : "");
-  d->root_name = dupstr(def->root_name ? def->root_name : "hydrode");
-  d->n = def->extended ? HD_DISCON_SWAP_SIZE_EXT : HD_DISCON_SWAP_SIZE;
-  d->swap = calloc(d->n, sizeof *d->swap);
+  d->root_name = dupstr(def->root_name && def->root_name[0] ? def->root_name : HD_DISCON_ROOT_DEFAULT);
+  d->n = HD_DISCON_SWAP_SIZE_EXT;
+  if (map_swap(d) != 0) d->swap = NULL;
   if (!d->path || !d->infile || !d->root_name || !d->swap) {
     set_err(err, errlen, "DISCON library '%s': %s", lib, "out of memory");
     hd_discon_destroy(d);
@@ -132,54 +211,28 @@ hd_discon *hd_discon_create(const hd_discon_def *def, char *err, size_t errlen) 
   d->def.infile = d->infile;
   d->def.root_name = d->root_name;
   d->def.proc = NULL;
+  snprintf(d->proc, sizeof d->proc, "%s", proc);
 
   /* A bare file name would make dlopen search the library path; the user meant a file. */
-  char *open_path = NULL;
   if (!strchr(lib, '/')) {
-    open_path = malloc(strlen(lib) + 3);
-    if (open_path) sprintf(open_path, "./%s", lib);
+    d->open_path = malloc(strlen(lib) + 3);
+    if (d->open_path) sprintf(d->open_path, "./%s", lib);
+  } else {
+    d->open_path = dupstr(lib);
   }
-  const char *p = open_path ? open_path : lib;
-  char copy[4096] = "";
-  dlerror();
-  if (def->isolate) {
-    /* The library is already in the process (another controller uses it): load a private
-     * copy, so that this controller gets its own static data. The copy is unlinked at once;
-     * its mapping lives until dlclose. */
-    void *h = dlopen(p, RTLD_NOW | RTLD_LOCAL | RTLD_NOLOAD);
-    if (h) {
-      dlclose(h);
-      char why[256] = "";
-      if (copy_library(p, copy, sizeof copy, why, sizeof why)) {
-        if (err && errlen)
-          snprintf(err, errlen, "DISCON library '%s' is already loaded and a private copy could not be made: %s",
-                   lib, why);
-        free(open_path);
-        hd_discon_destroy(d);
-        return NULL;
-      }
-      p = copy;
-    }
-  }
-  d->handle = dlopen(p, RTLD_NOW | RTLD_LOCAL);
-  if (copy[0]) unlink(copy);
-  free(open_path);
-  if (!d->handle) {
-    const char *e = dlerror();
-    if (err && errlen)
-      snprintf(err, errlen, "DISCON library '%s' could not be loaded: %s", lib, e ? e : "unknown error");
+  if (!d->open_path) {
+    set_err(err, errlen, "DISCON library '%s': %s", lib, "out of memory");
     hd_discon_destroy(d);
     return NULL;
   }
-  dlerror();
-  void *sym = dlsym(d->handle, proc);
-  if (!sym) {
-    if (err && errlen) snprintf(err, errlen, "DISCON library '%s' does not export the function '%s'", lib, proc);
+  void *handle;
+  discon_fn fn;
+  if (load(d, 0, &handle, &fn, err, errlen) != 0) {
     hd_discon_destroy(d);
     return NULL;
   }
-  /* POSIX guarantees that a function pointer round-trips through void *. */
-  memcpy(&d->fn, &sym, sizeof d->fn);
+  d->handle = handle;
+  d->fn = fn;
   return d;
 }
 
@@ -224,7 +277,7 @@ static void fill(hd_discon *d, const hd_turbine_meas *in, float status) {
   R(27) = (float)hypot(in->hub_wind[0], in->hub_wind[1]);
   R(28) = (float)(p->individual_pitch ? 1 : 0);
   R(29) = 0.0f;
-  R(30) = R(31) = R(32) = 0.0f; /* blade-root out-of-plane moments: not measured */
+  for (int k = 0; k < 3; k++) R(30 + k) = (float)in->blade_root.out_of_plane[k]; /* N m */
   R(33) = (float)in->pitch[1];
   R(34) = (float)in->pitch[2];
   /* R(35), the generator contactor, is the library's own output echoed back. */
@@ -241,7 +294,7 @@ static void fill(hd_discon *d, const hd_turbine_meas *in, float status) {
   R(63) = 165.0f;
   R(64) = (float)(HD_DISCON_OUTNAME_LEN - 1);
   R(66) = p->extended ? 1001.0f : 0.0f;
-  R(69) = R(70) = R(71) = 0.0f; /* blade-root in-plane moments: not measured */
+  for (int k = 0; k < 3; k++) R(69 + k) = (float)in->blade_root.in_plane[k]; /* N m */
   /* Nacelle roll, nodding and yaw angular accelerations: a rigid tower turns with the
    * platform; yawed nacelle frame (the 5-degree shaft tilt is not applied). */
   R(82) = (float)(cy * in->ptfm_acc[3] + sy * in->ptfm_acc[4]);
@@ -270,8 +323,11 @@ static int call(hd_discon *d, const hd_turbine_meas *in, float status, char *err
   fill(d, in, status);
   int fail = 0;
   memset(d->msg, 0, sizeof d->msg);
+  d->called = 1;
   d->fn(d->swap, &fail, d->infile, d->outname, d->msg);
   d->msg[sizeof d->msg - 1] = '\0';
+  /* Fortran pads avcMSG with blanks */
+  for (size_t k = strlen(d->msg); k > 0 && (d->msg[k - 1] == ' ' || d->msg[k - 1] == '\n'); k--) d->msg[k - 1] = '\0';
   if (fail < 0) {
     snprintf(d->failure, sizeof d->failure, "DISCON library '%s' failed at t = %g s (aviFAIL = %d): %s", d->path,
              in->t, fail, d->msg[0] ? d->msg : "(no message)");
@@ -370,18 +426,30 @@ int hd_discon_finish(hd_discon *d, char *err, size_t errlen) {
 
 int hd_discon_reset(hd_discon *d, char *err, size_t errlen) {
   int rc = hd_discon_finish(d, err, errlen);
-  if (d && !rc) {
-    d->status = 0;
-    d->failed = 0;
+  if (!d || rc) return rc;
+  /* A library keeps state between calls (ROSCO refuses a second first call,
+   * "already been loaded"): the next run gets a fresh private copy. A
+   * controller that was never called has nothing to forget. */
+  if (d->called && d->def.isolate) {
+    void *handle;
+    discon_fn fn;
+    if ((rc = load(d, 1, &handle, &fn, err, errlen)) != 0) return rc;
+    dlclose(d->handle);
+    d->handle = handle;
+    d->fn = fn;
+    d->called = 0;
   }
-  return rc;
+  d->status = 0;
+  d->failed = 0;
+  return 0;
 }
 
 void hd_discon_destroy(hd_discon *d) {
   if (!d) return;
   if (d->fn) hd_discon_finish(d, NULL, 0);
   if (d->handle) dlclose(d->handle);
-  free(d->swap);
+  if (d->map) munmap(d->map, d->map_len);
+  free(d->open_path);
   free(d->path);
   free(d->infile);
   free(d->root_name);

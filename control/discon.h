@@ -9,7 +9,14 @@
  * Retrieve_avrSWAP reads (collective or individual pitch, generator torque, contactor, brake).
  * Status (record 1): 0 on the first call, 1 after, -1 on the final call (hd_discon_finish or
  * destroy). The array is kept between calls, as ServoDyn keeps it, so the library's outputs
- * persist. Every message names the library's path. */
+ * persist. Every message names the library's path.
+ *
+ * The array always has the extended interface's 3300 records (record 129 says so), whether
+ * or not `extended` fills records 1000-1018: a library that reads the extended records on its
+ * own (ROSCO with Ext_Interface 1) finds zeros, not another allocation's bytes. It sits at the
+ * end of its own mapping, right before an inaccessible page: reading or writing past record
+ * 3300 faults at once. A reset loads a fresh private copy of the library, so a controller that
+ * refuses a second initialisation in one process (ROSCO) starts again. */
 #ifndef HYDRODE_CONTROL_DISCON_H
 #define HYDRODE_CONTROL_DISCON_H
 
@@ -26,6 +33,7 @@ extern "C" {
 #define HD_DISCON_SWAP_SIZE_EXT 3300  /* records, extended interface (platform motions at 1001) */
 #define HD_DISCON_MSG_LEN 1025        /* bytes of avcMSG including the NUL (record 49) */
 #define HD_DISCON_OUTNAME_LEN 12601   /* bytes of avcOUTNAME: 300*2*(1+20) + 1 */
+#define HD_DISCON_ROOT_DEFAULT "hydrode.SrvD" /* avcOUTNAME when no root name is given */
 
 typedef struct hd_discon_def {
   const char *library;     /* path of the shared library (required); a name without '/' is
@@ -33,9 +41,12 @@ typedef struct hd_discon_def {
   const char *proc;        /* exported function; NULL or "" = "DISCON" */
   const char *infile;      /* accINFILE, the controller's own input file, passed as given;
                               NULL = "" (record 50 = its length + 1) */
-  const char *root_name;   /* avcOUTNAME on the first call (OpenFAST: the RootName); NULL = "hydrode" */
-  int extended;            /* 1: the 3300-record array with platform motions at records 1001-1018
-                              (record 66 = 1001, record 1000 = 1); 0: 464 records */
+  const char *root_name;   /* avcOUTNAME on the first call, from which a library names its own
+                              files (OpenFAST passes <OutFileRoot>.SrvD; ROSCO writes ROOT.RO.dbg,
+                              .dbg2, .dbg3 from it); NULL or "" = HD_DISCON_ROOT_DEFAULT */
+  int extended;            /* 1 (default): platform motions in records 1001-1018 (record 66 =
+                              1001, record 1000 = 1), OpenFAST 3.5's extended interface; 0: those
+                              records stay 0 */
   int individual_pitch;    /* record 28: 0 collective (command from record 45), 1 individual (42-44) */
   int isolate;             /* 1 (default): each controller gets its own copy of the library's static
                               data: when the library is already loaded in the process, a private
@@ -58,7 +69,7 @@ typedef struct hd_discon_def {
 
 typedef struct hd_discon hd_discon;
 
-/* Defaults: all NULL / 0 except isolate = 1 and air_density = 1.225. */
+/* Defaults: all NULL / 0 except isolate = 1, extended = 1 and air_density = 1.225. */
 hd_discon_def hd_discon_default(void);
 
 /* Load the library and find the function. NULL and a message in err naming the path when the
@@ -80,7 +91,9 @@ int hd_discon_step(const hd_turbine_meas *in, hd_turbine_cmd *out, void *user, c
  * called or already finished; HD_ESTATE with a message if the library fails it. */
 int hd_discon_finish(hd_discon *d, char *err, size_t errlen);
 
-/* Final call, then the next step starts again with status 0 (the library re-initialises). */
+/* Final call, then the next step starts again with status 0. With isolate, a controller that
+ * has been called is replaced by a fresh private copy of the library first (its static data
+ * start over); HD_EIO with a message if the copy cannot be loaded. */
 int hd_discon_reset(hd_discon *d, char *err, size_t errlen);
 
 /* The last warning or informational message ("" if none), prefixed with the library path,

@@ -1,6 +1,7 @@
 /* hd_model lifetime: load (file or text) -> YAML tree -> overrides -> compile. */
 #define _POSIX_C_SOURCE 200809L
 
+#include <hydrode/hd_output.h>
 #include "aero/rotor_aero.h"
 #include "hydrode/hd_model.h"
 
@@ -69,7 +70,19 @@ static hd_model *build(const char *text, size_t len, const char *file, const cha
     return NULL;
   }
   snprintf(m->scene_path, sizeof m->scene_path, "%s", scene_path);
+  hd_model_set_output_dir(m, NULL);
   return m;
+}
+
+int hd_model_set_output_dir(hd_model *m, const char *dir) {
+  if (!m) return HD_EINVAL;
+  char root[sizeof m->turbine.discon_root];
+  const char *base = hd_output_base(m);
+  int n = dir && dir[0] ? snprintf(root, sizeof root, "%s/%s.SrvD", dir, base)
+                        : snprintf(root, sizeof root, "%s.SrvD", base);
+  if (n < 0 || (size_t)n >= sizeof root) return HD_EINVAL;
+  memcpy(m->turbine.discon_root, root, (size_t)n + 1);
+  return HD_OK;
 }
 
 hd_model *hd_model_parse(const char *text, size_t len, const char *name,

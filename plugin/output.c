@@ -226,6 +226,12 @@ static int write_csv_header(FILE *f, const hd_writer *w, const hd_sim *sim) {
   return (fflush(f) != 0 || ferror(f)) ? HD_EIO : 0;
 }
 
+const char *hd_output_base(const hd_model *m) {
+  if (!m) return "hydrode";
+  if (m->output.file[0]) return m->output.file;
+  return m->name[0] ? m->name : "hydrode";
+}
+
 hd_writer *hd_writer_open(const hd_sim *sim, const char *dir, char *err, size_t errlen) {
   if (err && errlen > 0)
     err[0] = '\0';
@@ -253,9 +259,7 @@ hd_writer *hd_writer_open(const hd_sim *sim, const char *dir, char *err, size_t 
   w->nsel = hd_output_select(sim, w->index, nsel, err, errlen);
   w->decimation = m->output.decimation >= 1 ? m->output.decimation : 1;
 
-  const char *file = m->output.file[0] ? m->output.file : m->name;
-  if (!file[0])
-    file = "hydrode";
+  const char *file = hd_output_base(m);
   if (dir && make_dirs(dir, err, errlen) != 0)
     goto fail;
 

@@ -135,7 +135,7 @@ static int compile_controller(const sc *c, const hd_ynode *t, double c_dt, hd_tu
   static const char *const flags[] = {"false", "true", NULL};
   const char *path = "turbine.controller";
   const hd_ynode *n = hd_ynode_get(t, "controller");
-  int rc, kind = HD_TCTRL_NONE, ext = 0;
+  int rc, kind = HD_TCTRL_NONE, ext = 1;
   if (!n) return 0;
   if ((rc = sc_check_map(c, n, path)) || (rc = sc_check_keys(c, n, path, keys)) ||
       (rc = sc_get_choice(c, n, path, "type", kinds,

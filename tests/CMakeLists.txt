@@ -79,12 +79,15 @@ add_library(discon_baseline MODULE control/discon_baseline.c ${CMAKE_SOURCE_DIR}
 set_target_properties(discon_baseline PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 target_include_directories(discon_baseline PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(discon_baseline PRIVATE ${HD_LIBM})
+# discon_reader reads records 1..3300 (and one past when told): the guard-page test.
+add_library(discon_reader MODULE control/discon_reader.c)
+set_target_properties(discon_reader PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 hd_add_test(test_baseline control/test_baseline.c verify)
 hd_add_test(test_ptfm_pitch_feedback control/test_ptfm_pitch_feedback.c verify)
 hd_add_test(test_discon control/test_discon.c verify)
 target_compile_definitions(test_discon PRIVATE DISCON_SIMPLE="$<TARGET_FILE:discon_simple>"
-  DISCON_BASELINE="$<TARGET_FILE:discon_baseline>")
-add_dependencies(test_discon discon_simple discon_baseline)
+  DISCON_BASELINE="$<TARGET_FILE:discon_baseline>" DISCON_READER="$<TARGET_FILE:discon_reader>")
+add_dependencies(test_discon discon_simple discon_baseline discon_reader)
 hd_add_test(test_operating turbine/test_operating.c verify)
 target_compile_definitions(test_operating PRIVATE DISCON_BASELINE="$<TARGET_FILE:discon_baseline>")
 add_dependencies(test_operating discon_baseline)

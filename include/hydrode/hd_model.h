@@ -226,6 +226,15 @@ hd_model *hd_model_load(const char *path, const char *const *overrides, int nove
 hd_model *hd_model_parse(const char *text, size_t len, const char *name,
                          const char *const *overrides, int noverride, char *err, size_t errlen);
 
+/* Where the runs of this model write their files (the CLI's -o DIR): the
+ * DISCON controller's root name becomes DIR/<outputs.file or scene name>.SrvD
+ * (OpenFAST's <OutFileRoot>.SrvD), so that a controller's own files (ROSCO's
+ * ROOT.RO.dbg, .dbg2, .dbg3) land beside the .out, whatever the working
+ * directory. NULL or "" is the working directory (what the loader sets).
+ * Call before the first hd_sim_create. 0, or HD_EINVAL (NULL model, path
+ * too long). */
+int hd_model_set_output_dir(hd_model *m, const char *dir);
+
 /* Free a model and everything it owns. Accepts NULL. Every sim made from it
  * must be destroyed first. */
 void hd_model_free(hd_model *m);

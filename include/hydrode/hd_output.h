@@ -20,6 +20,10 @@ typedef struct hd_writer hd_writer;
  * channel 'X'" in err when a name or pattern matches nothing. */
 int hd_output_select(const hd_sim *sim, int *index, int cap, char *err, size_t errlen);
 
+/* The base name of the model's output files: outputs.file, else the scene's
+ * name, else "hydrode". Never NULL. */
+const char *hd_output_base(const hd_model *m);
+
 /* Open the writers the model's output block asks for, in directory `dir`
  * (created if missing; NULL = current directory): <dir>/<file>.out and/or
  * .csv, and write their headers. Returns NULL with a message on failure. */

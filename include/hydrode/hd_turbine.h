@@ -21,6 +21,25 @@
 extern "C" {
 #endif
 
+/* Aerodynamic blade-root bending moments of up to three blades (rigid
+ * blades: no gravity, no inertia loads), about the blade root (the point at
+ * the hub radius on the blade's coned pitch axis). With e_r the blade's
+ * radial direction in the rotor plane, e_t = shaft x e_r its direction of
+ * motion and e_n the normal of the coned blade in the plane of shaft and e_r
+ * (the shaft itself without precone):
+ *   out_of_plane = M . (-e_t): positive when the thrust bends the blade
+ *                  downwind (OpenFAST RootMyc, DISCON records 30-32);
+ *   in_plane     = M . e_n: positive in the direction of rotation, the
+ *                  blade's part of the driving torque about its root
+ *                  (OpenFAST RootMxc, DISCON records 69-71).
+ * The BEM rotor integrates them from its elements; the disc models (seed_cp,
+ * table) give an equal-share estimate (each blade a third of the thrust and
+ * torque, loads growing linearly along the span). */
+typedef struct hd_blade_root_loads {
+  double out_of_plane[3]; /* N m, per blade */
+  double in_plane[3];     /* N m, per blade */
+} hd_blade_root_loads;
+
 typedef struct hd_turbine_meas {
   double t;             /* s, time of the measurement */
   double dt;            /* s, controller interval */
@@ -40,6 +59,7 @@ typedef struct hd_turbine_meas {
   double gen_efficiency;/* -, electrical / mechanical power */
   double ptfm_acc[6];   /* platform acceleration of the reference point (m/s^2) and angular
                            acceleration (rad/s^2), inertial frame (DISCON records 82-84, 1013-1018) */
+  hd_blade_root_loads blade_root; /* N m, aerodynamic blade-root moments (DISCON records 30-32, 69-71) */
 } hd_turbine_meas;
 
 typedef struct hd_turbine_cmd {
@@ -104,7 +124,12 @@ typedef struct hd_turbine_def {
   char discon_library[1024]; /* DISCON: shared library path */
   char discon_input[1024];   /* DISCON: its input file (accINFILE) */
   char discon_proc[64];      /* DISCON: exported procedure ("" = DISCON) */
-  int discon_extended;       /* DISCON: 1 = the 3300-record swap array with platform motions */
+  int discon_extended;       /* DISCON: 1 (default) = platform motions in records 1001-1018 (the
+                                extended interface of OpenFAST 3.5, ROSCO's Ext_Interface 1) */
+  char discon_root[1024];    /* DISCON: the root name (avcOUTNAME) of the first call, from which a
+                                controller names its own files (ROSCO: ROOT.RO.dbg, .dbg2, .dbg3):
+                                <outputs.file or scene name>.SrvD, in the output folder once
+                                hd_model_set_output_dir has been called (OpenFAST: <OutFileRoot>.SrvD) */
 } hd_turbine_def;
 
 #ifdef __cplusplus

@@ -23,6 +23,7 @@
 #include "aero/aero_def.h"
 #include "aero/aerodyn_io.h"
 #include "aero/bem.h"
+#include "aero/rotor_disk.h"
 #include "aero_ref.h"
 #include "test_util.h"
 
@@ -556,6 +557,62 @@ static void azimuth_convention(void **state) {
   hd_aero_destroy(&a);
 }
 
+static void sheared(const void *w, double t, const double x[3], double v[3]) {
+  (void)w, (void)t;
+  v[0] = 10.0 * (1.0 + 0.01 * (x[2] - 90.0)); /* 10 m/s at the hub, 6.3 m/s more at the top tip */
+  v[1] = v[2] = 0;
+}
+
+/* Issue 21: the blade-root moments that DISCON records 30-32 and 69-71 carry (individual
+ * pitch control needs them). Uniform axial inflow: three equal blades, thrust bending them
+ * downwind (out of plane > 0), the driving force in the direction of rotation (in plane > 0),
+ * their sum below the rotor torque by the hub radius times the tangential force, and the
+ * disc models' equal-share estimate near the BEM's. Shear: blade 1 up (azimuth 0) bends most. */
+static void blade_root_moments(void **state) {
+  (void)state;
+  /* the estimate's formula: T/B (2R/3 - r_hub) and Q/B (1 - 3 r_hub / (2R)) */
+  hd_blade_root_loads est;
+  hd_aero_blade_root_share(3e5, 3e6, 60, 1.5, 3, &est);
+  for (int b = 0; b < 3; b++) {
+    assert_true(fabs(est.out_of_plane[b] - 1e5 * 38.5) < 1e-6);
+    assert_true(fabs(est.in_plane[b] - 1e6 * (1 - 2.25 / 60)) < 1e-6);
+  }
+  if (!aero_ref_present())
+    return;
+  hd_aero a;
+  char err[512];
+  assert_int_equal(aero_ref_bem(&a, err, sizeof err), 0);
+  field w;
+  hd_aero_input in = base_input(&w, 10, 0);
+  in.rot_speed = 7.5 * 10 / 63.0;
+  hd_aero_output o;
+  assert_int_equal(a.ops->compute(a.self, &in, &o, err, sizeof err), 0);
+  hd_aero_blade_root_share(o.thrust, o.torque, 63.0, 1.5, 3, &est);
+  double sum_ip = 0;
+  for (int b = 0; b < 3; b++) {
+    printf("blade %d: out of plane %.4e N m (estimate %.4e), in plane %.4e N m (estimate %.4e)\n", b + 1,
+           o.blade_root.out_of_plane[b], est.out_of_plane[b], o.blade_root.in_plane[b], est.in_plane[b]);
+    assert_true(fabs(o.blade_root.out_of_plane[b] - o.blade_root.out_of_plane[0]) < 1e-9 * o.blade_root.out_of_plane[0]);
+    assert_true(fabs(o.blade_root.in_plane[b] - o.blade_root.in_plane[0]) < 1e-9 * o.blade_root.in_plane[0]);
+    assert_true(o.blade_root.out_of_plane[b] > 0 && o.blade_root.in_plane[b] > 0);
+    assert_true(fabs(o.blade_root.out_of_plane[b] / est.out_of_plane[b] - 1) < 0.15);
+    assert_true(fabs(o.blade_root.in_plane[b] / est.in_plane[b] - 1) < 0.15);
+    sum_ip += o.blade_root.in_plane[b];
+  }
+  printf("torque %.4e N m, sum of in-plane root moments %.4e N m\n", o.torque, sum_ip);
+  assert_true(sum_ip < o.torque && sum_ip > 0.9 * o.torque);
+  in.wind_fn = sheared;
+  in.azimuth = 0;
+  assert_int_equal(a.ops->compute(a.self, &in, &o, err, sizeof err), 0);
+  printf("shear, azimuth 0: out of plane %.4e (blade 1 up), %.4e, %.4e N m\n", o.blade_root.out_of_plane[0],
+         o.blade_root.out_of_plane[1], o.blade_root.out_of_plane[2]);
+  /* blades 2 and 3 hang at the same height (their swept sections not quite: 1 % apart) */
+  assert_true(o.blade_root.out_of_plane[0] > 1.5 * o.blade_root.out_of_plane[1]);
+  assert_true(o.blade_root.out_of_plane[0] > 1.5 * o.blade_root.out_of_plane[2]);
+  assert_true(fabs(o.blade_root.out_of_plane[1] / o.blade_root.out_of_plane[2] - 1) < 0.02);
+  hd_aero_destroy(&a);
+}
+
 /* Every reader and destructor with NULL: an error code or nothing, no crash. */
 static void null_args(void **state) {
   (void)state;
@@ -581,7 +638,7 @@ int main(void) {
       cmocka_unit_test(kinematics),       cmocka_unit_test(off_design),
       cmocka_unit_test(file_errors),      cmocka_unit_test(bad_inputs),
       cmocka_unit_test(null_args),        cmocka_unit_test(precone_side),
-      cmocka_unit_test(azimuth_convention),
+      cmocka_unit_test(azimuth_convention), cmocka_unit_test(blade_root_moments),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

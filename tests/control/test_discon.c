@@ -11,7 +11,10 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <signal.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <hydrode/hd_error.h>
@@ -232,6 +235,7 @@ static void test_records_filled(void **st) {
   for (int k = 0; k < 6; k++) m.ptfm[k] = 0.1 * (k + 1), m.ptfm_vel[k] = 0.01 * (k + 1), m.ptfm_acc[k] = -0.02 * (k + 1);
   m.ptfm[5] = 0.0; /* no yaw: nacelle frame = inertial frame */
   m.nacelle_acc[0] = 0.3, m.nacelle_acc[1] = -0.2;
+  for (int k = 0; k < 3; k++) m.blade_root.out_of_plane[k] = 4e6 + 1e5 * k, m.blade_root.in_plane[k] = 1e6 - 2e4 * k;
   hd_turbine_cmd c;
   assert_int_equal(hd_discon_step(&m, &c, d, err, sizeof err), 0);
   size_t n = 0;
@@ -252,6 +256,10 @@ static void test_records_filled(void **st) {
   assert_close(REC(23), 40000, 1e-3);
   assert_close(REC(24), atan2(5, 12), 1e-7);
   assert_close(REC(27), 13.0, 1e-6);
+  for (int k = 0; k < 3; k++) { /* issue 21: blade-root moments were zero (no individual pitch control) */
+    assert_close(REC(30 + k), 4e6 + 1e5 * k, 0.5);
+    assert_close(REC(69 + k), 1e6 - 2e4 * k, 0.1);
+  }
   assert_close(REC(33), 0.12, 1e-7);
   assert_close(REC(34), 0.13, 1e-7);
   assert_close(REC(49), HD_DISCON_MSG_LEN, 0);
@@ -530,6 +538,150 @@ static void test_null_arguments(void **st) {
   assert_int_equal(hd_discon_log(NULL, NULL, NULL), 0);
 }
 
+/* ---- issue 21: the array's bounds, ROSCO ----------------------------------------------- */
+
+/* Runs the reader library in a child process, reading record `extra` besides 1..3300 (0:
+ * none); returns the child's status. A fault exits 42 through the child's own handler (a
+ * sanitizer would otherwise report the fault and exit 1, also a failure to read). */
+static void on_fault(int sig) {
+  (void)sig;
+  _exit(42);
+}
+
+static int reader_child(int extra, int extended) {
+  char txt[32], err[1024] = "";
+  snprintf(txt, sizeof txt, "%d\n", extra);
+  const char *in = scratch_file(extended ? "reader_ext.in" : "reader.in", txt);
+  pid_t pid = fork();
+  assert_true(pid >= 0);
+  if (pid == 0) {
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_fault;
+    sigaction(SIGSEGV, &sa, NULL);
+    sigaction(SIGBUS, &sa, NULL);
+    hd_discon_def def = hd_discon_default();
+    def.library = DISCON_READER;
+    def.infile = in;
+    def.extended = extended;
+    hd_discon *d = hd_discon_create(&def, err, sizeof err);
+    if (!d) _exit(3);
+    hd_turbine_meas m;
+    memset(&m, 0, sizeof m);
+    m.dt = DT;
+    for (int k = 0; k < 6; k++) m.ptfm[k] = 0.5 * (k + 1);
+    hd_turbine_cmd c;
+    if (hd_discon_step(&m, &c, d, err, sizeof err)) _exit(4);
+    /* record 47 holds the sum of everything the library read (45 and 47 were 0 then) */
+    size_t n = 0;
+    const float *sw = hd_discon_swap(d, &n);
+    float want = 0;
+    for (size_t k = 0; k < n; k++)
+      if (k != 44 && k != 46) want += sw[k];
+    if (n != 3300 || fabs(c.gen_torque - want) > 1e-5 * fabs(want)) _exit(5);
+    if (extended && sw[1001 - 1] != 0.5f) _exit(6);  /* surge, when extended */
+    if (!extended && sw[1001 - 1] != 0.0f) _exit(7); /* zeros otherwise */
+    hd_discon_destroy(d);
+    _exit(0);
+  }
+  int status = 0;
+  assert_int_equal(waitpid(pid, &status, 0), pid);
+  return status;
+}
+
+/* A library that reads every record of the extended interface (ROSCO with Ext_Interface 1
+ * does, whatever the host's `extended`) stays inside the array, extended or not; one record
+ * more faults on the guard page instead of reading the heap (issue 21: with `extended: false`
+ * ROSCO read records 1001-1018 past a 464-record array). */
+static void test_swap_array_guard_page(void **st) {
+  (void)st;
+  int s = reader_child(0, 0);
+  assert_true(WIFEXITED(s));
+  assert_int_equal(WEXITSTATUS(s), 0);
+  s = reader_child(3300, 1);
+  assert_true(WIFEXITED(s));
+  assert_int_equal(WEXITSTATUS(s), 0);
+  s = reader_child(3301, 0);
+  printf("reading record 3301: %s %d\n", WIFEXITED(s) ? "exit" : "signal", WIFEXITED(s) ? WEXITSTATUS(s) : WTERMSIG(s));
+  assert_true((WIFEXITED(s) && WEXITSTATUS(s) == 42) || (WIFSIGNALED(s) && WTERMSIG(s) == SIGSEGV));
+}
+
+/* ROSCO 2.10.1 as built (../shared/reference, read in place); NULL when absent (skip), abort
+ * when absent while CI is set. */
+static const char *rosco_dir(void) {
+  static char dir[700];
+  snprintf(dir, sizeof dir, "%s/../shared/reference/rosco-2.10.1", HD_SOURCE_DIR);
+  char probe[800];
+  snprintf(probe, sizeof probe, "%s/libdiscon.so", dir);
+  if (access(probe, R_OK) == 0) return dir;
+  if (getenv("CI")) {
+    fprintf(stderr, "reference data missing: %s (required when CI is set)\n", probe);
+    abort();
+  }
+  fprintf(stderr, "SKIP: ROSCO not found at %s\n", probe);
+  return NULL;
+}
+
+static int file_size(const char *dir, const char *name) {
+  char p[1200];
+  snprintf(p, sizeof p, "%s/%s", dir, name);
+  struct stat sb;
+  return stat(p, &sb) == 0 ? (int)sb.st_size : -1;
+}
+
+/* Issue 21: unmodified ROSCO with its shipped NREL-5MW DISCON.IN at LoggingLevel 3, run from
+ * a folder other than the outputs': its logs go beside the outputs (the root name
+ * <out>/case.SrvD), nothing lands in the working folder (hydrode passed the bare "hydrode",
+ * so ROSCO wrote a file named so, and exited the process at LoggingLevel 2-3), and it survives
+ * a reset (ROSCO refused its second first call: "already been loaded"). */
+static void test_rosco(void **st) {
+  (void)st;
+  const char *ref = rosco_dir();
+  if (!ref) return;
+  char base[600], out[700], cwd[700], in[800], lib[800], perf[800], cmd[2400], here[4096];
+  snprintf(base, sizeof base, "%s/test_discon_rosco", HD_BUILD_DIR);
+  snprintf(cmd, sizeof cmd, "rm -rf '%s' && mkdir -p '%s/out' '%s/cwd'", base, base, base);
+  assert_int_equal(system(cmd), 0);
+  snprintf(out, sizeof out, "%s/out", base);
+  snprintf(cwd, sizeof cwd, "%s/cwd", base);
+  snprintf(lib, sizeof lib, "%s/libdiscon.so", ref);
+  snprintf(perf, sizeof perf, "%s/Cp_Ct_Cq.NREL5MW.txt", ref);
+  /* the shipped input with LoggingLevel 3 and its performance table found where it is */
+  snprintf(in, sizeof in, "%s/DISCON.IN", base);
+  snprintf(cmd, sizeof cmd,
+           "sed -e 's|^1 \\( *! LoggingLevel\\)|3 \\1|' -e 's|\"Cp_Ct_Cq.NREL5MW.txt\"|\"%s\"|' '%s/DISCON.IN' > '%s'",
+           perf, ref, in);
+  assert_int_equal(system(cmd), 0);
+  assert_non_null(getcwd(here, sizeof here));
+  assert_int_equal(chdir(cwd), 0);
+  char root[800], err[2048] = "";
+  snprintf(root, sizeof root, "%s/case.SrvD", out);
+  hd_discon_def def = hd_discon_default();
+  def.library = lib;
+  def.infile = in;
+  def.root_name = root;
+  hd_discon *d = hd_discon_create(&def, err, sizeof err);
+  if (!d) fail_msg("%s", err);
+  const double ramp[4] = {11.0, 14.0, 2.0, 4.0};
+  double w[320], trq[320], pitch[320];
+  for (int run = 0; run < 2; run++) {
+    int rc = r1_run(hd_discon_step, d, 320, 0.0125, 1.2, 0.0, ramp, w, trq, pitch, err, sizeof err);
+    if (rc) fail_msg("run %d: %s", run, err);
+    printf("ROSCO run %d: rotor %.4f rad/s, torque %.1f N m, pitch %.4f rad\n", run, w[319], trq[319], pitch[319]);
+    assert_true(trq[319] > 1e4 && isfinite(pitch[319]));
+    if (run == 0) assert_int_equal(hd_discon_reset(d, err, sizeof err), 0);
+  }
+  hd_discon_destroy(d);
+  assert_int_equal(chdir(here), 0);
+  const char *logs[3] = {"case.RO.dbg", "case.RO.dbg2", "case.RO.dbg3"};
+  for (int k = 0; k < 3; k++) {
+    printf("%s: %d bytes\n", logs[k], file_size(out, logs[k]));
+    assert_true(file_size(out, logs[k]) > 1000);
+  }
+  snprintf(cmd, sizeof cmd, "test -z \"$(ls -A '%s')\"", cwd);
+  assert_int_equal(system(cmd), 0); /* nothing in the working folder */
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_closed_loop_matches_callback),
@@ -543,6 +695,8 @@ int main(void) {
       cmocka_unit_test(test_read_back_records),
       cmocka_unit_test(test_shared_without_isolation),
       cmocka_unit_test(test_null_arguments),
+      cmocka_unit_test(test_swap_array_guard_page),
+      cmocka_unit_test(test_rosco),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -104,22 +104,21 @@ static void test_surge_curve(void **state) {
 
 static void test_bad_lines(void **state) {
   char err[512] = "";
+  /* Far too short for its span: the loader says so with the numbers (issue 21), before a
+   * solve can fail on it. */
   hd_model *m = load(iti_scene(100, 1, 0), err, sizeof err);
-  assert_non_null(m);
-  assert_null(hd_sim_create(m, err, sizeof err));
+  assert_null(m);
   printf("%s\n", err);
-  assert_non_null(strstr(err, "mooring line 'line1'"));
-  hd_model_free(m);
+  assert_non_null(strstr(err, "mooring.lines[0].length: line 'line1': 100 m is"));
+  assert_non_null(strstr(err, "shorter than the"));
   /* An anchor above the fairlead that the line cannot reach. */
   const char *uphill = "simulation: {dt: 0.1, duration: 1}\nbodies: [{name: b, mass: 1, inertia: [1, 1, 1]}]\n"
                        "mooring:\n  line_types: [{name: chain, diameter: 0.1, mass_per_length: 100, EA: 1e8}]\n"
                        "  lines: [{name: up, type: chain, body: b, fairlead: [0, 0, -20], anchor: [30, 0, 10], length: 20}]\n";
   m = load(uphill, err, sizeof err);
-  assert_non_null(m);
-  assert_null(hd_sim_create(m, err, sizeof err));
+  assert_null(m);
   printf("%s\n", err);
-  assert_non_null(strstr(err, "mooring line 'up'"));
-  hd_model_free(m);
+  assert_non_null(strstr(err, "line 'up': 20 m is 22.43 m shorter than the 42.43 m from its anchor"));
   /* A line that becomes unsolvable during the run (its body dragged away by a
    * huge command) stops the sim with the line's name. */
   const char *dragged = "simulation: {dt: 0.1, duration: 10}\nenvironment: {g: 0}\n"

@@ -9,6 +9,7 @@
 #include <stddef.h>
 #include <cmocka.h>
 
+#include <errno.h>
 #include <limits.h>
 #include <unistd.h>
 
@@ -41,6 +42,14 @@ static void test_error_string(void **state) {
     assert_true(s[0] != '\0');
   }
   assert_non_null(hd_error_string(INT_MIN));
+  /* hd_strerror: the C library's text, "" without a buffer */
+  char buf[128];
+  assert_string_equal(hd_strerror(ENOSPC, NULL, 0), "");
+  assert_ptr_equal(hd_strerror(ENOSPC, buf, sizeof buf), buf);
+  assert_non_null(strstr(buf, "space"));
+  assert_true(hd_strerror(-12345, buf, sizeof buf)[0] != '\0');
+  char tiny[4];
+  assert_true(strlen(hd_strerror(ENOSPC, tiny, sizeof tiny)) < sizeof tiny);
   assert_non_null(hd_error_string(INT_MAX));
   /* Each defined code has its own text, distinct from the unknown one. */
   int codes[] = {HD_OK, HD_EINVAL, HD_ENOMEM, HD_EIO, HD_ESCENE, HD_ENUMERIC, HD_ESTATE};
@@ -170,6 +179,20 @@ static void test_model_free_and_index(void **state) {
   assert_int_equal(hd_model_body_index(m, "Box"), -1); /* case-sensitive */
   assert_int_equal(hd_model_body_index(m, ""), -1);
   assert_int_equal(hd_model_body_index(m, "world"), -1);
+  /* hd_model_set_output_dir and hd_output_base */
+  assert_int_equal(hd_model_set_output_dir(NULL, "out"), HD_EINVAL);
+  assert_string_equal(hd_output_base(NULL), "hydrode");
+  assert_string_equal(hd_output_base(m), "inline");
+  assert_string_equal(m->turbine.discon_root, "inline.SrvD"); /* the loader's default */
+  assert_int_equal(hd_model_set_output_dir(m, "some/dir"), 0);
+  assert_string_equal(m->turbine.discon_root, "some/dir/inline.SrvD");
+  assert_int_equal(hd_model_set_output_dir(m, ""), 0);
+  assert_string_equal(m->turbine.discon_root, "inline.SrvD");
+  char longdir[2048];
+  memset(longdir, 'a', sizeof longdir - 1);
+  longdir[sizeof longdir - 1] = '\0';
+  assert_int_equal(hd_model_set_output_dir(m, longdir), HD_EINVAL);
+  assert_string_equal(m->turbine.discon_root, "inline.SrvD"); /* unchanged */
   hd_model_free(m);
 }
 
