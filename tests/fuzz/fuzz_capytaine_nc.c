@@ -3,7 +3,7 @@
  * recipe the harness turns into a NetCDF file with libnetcdf.
  *
  * Recipe:
- *   u8 format (multiple of 4: NetCDF-4, else classic, several times faster
+ *   u8 format (multiple of 16: NetCDF-4, else classic, twenty times faster
  *     to make; strings need NetCDF-4 and become chars in a classic file),
  *   NDIMS x u8 dimension lengths (via LENS) of omega, wave_direction,
  *     influenced_dof, radiating_dof, complex, water_depth, name_length,
@@ -17,6 +17,7 @@
  * databases. */
 #include "tests/fuzz/fuzz_util.h"
 
+#include <hdf5.h>
 #include <math.h>
 #include <netcdf.h>
 
@@ -40,7 +41,7 @@ static const char *const WORDS[] = {"Surge", "Sway", "Heave", "Roll", "Pitch", "
 #define MAX_VALUES 4096
 
 static void build(const char *file, fz_stream *s) {
-  int classic = fz_u8(s) % 4 != 0, nc, old;
+  int classic = fz_u8(s) % 16 != 0, nc, old;
   if (nc_create(file, NC_CLOBBER | (classic ? 0 : NC_NETCDF4), &nc) != NC_NOERR) abort();
   nc_set_fill(nc, NC_NOFILL, &old); /* declared, unwritten values take no time (and, classic, no space) */
   int dim[NDIMS];
@@ -114,6 +115,11 @@ static void build(const char *file, fz_stream *s) {
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
+  static int ready;
+  if (!ready) { /* as fuzz_bemio_h5: HDF5 (under NetCDF-4) keeps its freed blocks */
+    H5set_free_list_limits(-1, -1, -1, -1, -1, -1);
+    ready = 1;
+  }
   fz_stream s = {data, size, 0};
   char path[512], err[1024] = "";
   snprintf(path, sizeof path, "%s/db.nc", fz_dir());
