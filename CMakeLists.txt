@@ -150,6 +150,7 @@ add_executable(hydrode_cli
   app/progress.c
   app/parse.c
   app/sanity.c
+  app/signals.c
   app/decay.c
   app/cmd_decay.c
   app/cmd_hydro_info.c

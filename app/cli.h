@@ -19,6 +19,7 @@ typedef struct app_args {
   const char *outdir;         /* run: output directory, "." by default */
   int csv;                    /* run: also write CSV */
   int quiet;                  /* run: no progress bar */
+  int deterministic;          /* run, render: fixed .out date (SOURCE_DATE_EPOCH 0 unless set) */
 } app_args;
 
 /* Print "hydrode: SCENE: msg" on stderr, leaving out "SCENE: " when the
@@ -39,6 +40,13 @@ int app_is_mesh_file(const char *path);
  * equilibrium is far (2 m, 5 deg) from the undisplaced pose. */
 struct hd_model;
 void app_warn_scene(const struct hd_model *m);
+
+/* app/signals.c: SIGINT/SIGTERM noted (not fatal) from install on, SIGXFSZ
+ * ignored; the signal caught (0: none); its name for messages. A command
+ * stopped by one returns 128 + the signal. */
+void app_signals_install(void);
+int app_signal_caught(void);
+const char *app_signal_name(int sig);
 
 /* `hydrode run`: returns an APP_EXIT_* code. */
 int app_run(const app_args *a);

@@ -100,7 +100,12 @@ int app_render(const app_args *a) {
   app_progress_begin(&bar, !a->quiet && isatty(STDERR_FILENO), nstep * m->dt);
   double wall0 = app_wall_now();
   code = app_render_step(a, r, sim);
+  app_signals_install();
   for (long k = 0; k < nstep && code == APP_EXIT_OK; k++) {
+    if (app_signal_caught()) {
+      code = 128 + app_signal_caught();
+      break;
+    }
     int rc = hd_sim_step(sim);
     if (rc != 0) {
       app_progress_end(&bar);
@@ -113,8 +118,12 @@ int app_render(const app_args *a) {
   }
   app_progress_end(&bar);
   /* Closing after a failure too: the frames already made stay playable. */
+  int frames = hd_render_frame_count(r);
   int c2 = app_render_close(a, r, app_wall_now() - wall0);
-  if (code == APP_EXIT_OK) code = c2;
+  if (code == APP_EXIT_OK || (code > 128 && c2 != APP_EXIT_OK)) code = c2 == APP_EXIT_OK ? code : c2;
+  if (code > 128)
+    fprintf(stderr, "hydrode: stopped by %s at t = %.6g s: %d frames written, the video finalised\n",
+            app_signal_name(code - 128), hd_sim_time(sim), frames);
   hd_sim_destroy(sim);
   hd_model_free(m);
   return code;

@@ -49,11 +49,13 @@ static int simulate(const app_args *a, const hd_model *m, hd_sim *sim, hd_writer
   double wall0 = app_wall_now();
 
   if (hd_writer_write(w, sim) != 0) {
-    app_report(hd_writer_path(w), "write failed");
+    app_report(a->scene, hd_writer_error(w));
     return APP_EXIT_INPUT;
   }
   if (app_render_step(a, r, sim) != APP_EXIT_OK) return APP_EXIT_INPUT;
+  app_signals_install();
   for (long k = 0; k < nstep; k++) {
+    if (app_signal_caught()) break; /* after a whole step: its row is out */
     int rc = hd_sim_step(sim);
     if (rc != 0) {
       app_progress_end(&bar);
@@ -63,7 +65,7 @@ static int simulate(const app_args *a, const hd_model *m, hd_sim *sim, hd_writer
     }
     if (hd_writer_write(w, sim) != 0) {
       app_progress_end(&bar);
-      app_report(hd_writer_path(w), "write failed");
+      app_report(a->scene, hd_writer_error(w));
       return APP_EXIT_INPUT;
     }
     if (app_render_step(a, r, sim) != APP_EXIT_OK) {
@@ -73,6 +75,7 @@ static int simulate(const app_args *a, const hd_model *m, hd_sim *sim, hd_writer
     app_progress_update(&bar, hd_sim_time(sim));
   }
   app_progress_end(&bar);
+  if (app_signal_caught()) return 128 + app_signal_caught();
 
   double wall = app_wall_now() - wall0;
   double t = hd_sim_time(sim);
@@ -116,12 +119,22 @@ int app_run(const app_args *a) {
   double wall0 = app_wall_now();
   hd_renderer *r = app_render_open(a, m, sim, &code);
   if (code == APP_EXIT_OK) code = simulate(a, m, sim, w, r);
+  int frames = r ? hd_render_frame_count(r) : -1;
   int rcode = app_render_close(a, r, app_wall_now() - wall0);
   if (code == APP_EXIT_OK) code = rcode;
   /* Closing after a failure too: the rows already computed stay on disk. */
+  long rows = hd_writer_rows(w);
+  char out[2 * 1024 + 32];
+  snprintf(out, sizeof out, "%s", hd_writer_path(w));
   if (hd_writer_close(w) != 0 && code == APP_EXIT_OK) {
     app_report(a->scene, "could not close the output files");
     code = APP_EXIT_INPUT;
+  }
+  if (code > 128) {
+    fprintf(stderr, "hydrode: stopped by %s at t = %.6g s: %s holds %ld whole rows", app_signal_name(code - 128),
+            hd_sim_time(sim), out[0] ? out : "(no output file)", rows);
+    if (frames >= 0) fprintf(stderr, ", the video %d frames (finalised)", frames);
+    fprintf(stderr, "; every output closed\n");
   }
   hd_sim_destroy(sim);
   hd_model_free(m);

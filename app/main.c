@@ -38,10 +38,13 @@ static void usage(FILE *f) {
           "  -o, --output DIR run, render: directory for the output files (default .)\n"
           "  --csv            run: also write SCENE.csv next to the .out file\n"
           "  -q, --quiet      run, render: no progress bar\n"
+          "  --deterministic  run, render: the .out header's date from SOURCE_DATE_EPOCH, or\n"
+          "                   1970-01-01 00:00:00 UTC when unset, so reruns are byte-identical\n"
           "  -h, --help       show this help\n"
           "  --version        show the version\n"
           "\n"
-          "exit status: 0 ok, 1 bad input (scene, arguments, files), 2 numerical failure\n");
+          "exit status: 0 ok, 1 bad input (scene, arguments, files), 2 numerical failure,\n"
+          "             130/143 stopped by SIGINT/SIGTERM (outputs closed, video finalised)\n");
 }
 
 void app_report(const char *scene, const char *msg) {
@@ -95,6 +98,8 @@ static int parse(int argc, char **argv, int is_run, app_args *a) {
       a->csv = 1;
     } else if (is_run && (strcmp(arg, "--quiet") == 0 || strcmp(arg, "-q") == 0)) {
       a->quiet = 1;
+    } else if (is_run && strcmp(arg, "--deterministic") == 0) {
+      a->deterministic = 1;
     } else if (arg[0] == '-' && arg[1] != '\0') {
       return bad_args("unknown option", arg);
     } else if (!a->scene) {
@@ -230,6 +235,9 @@ int main(int argc, char **argv) {
     return APP_EXIT_INPUT;
   }
   int code = parse(argc, argv, is_run, &a);
+  /* reproducible .out files: the header's date from SOURCE_DATE_EPOCH, 0 unless the caller set it */
+  if (code == APP_EXIT_OK && a.deterministic)
+    setenv("SOURCE_DATE_EPOCH", "0", 0);
   if (code == APP_EXIT_OK)
     code = cmd(&a);
   free(a.sets);

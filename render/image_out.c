@@ -1,7 +1,10 @@
 /* PNG frames through libpng: 8-bit RGB, fast zlib level (frames are many and
  * the video is the compact product). */
+#define _POSIX_C_SOURCE 200809L
+
 #include <png.h>
 #include <setjmp.h>
+#include <unistd.h>
 #include <stdio.h>
 #include <string.h>
 #include <errno.h>
@@ -10,6 +13,7 @@
 #include "render/render_internal.h"
 
 int rd_png_write(const char *path, const unsigned char *rgb, int width, int height, char *err, size_t errlen) {
+  errno = 0;
   FILE *f = fopen(path, "wb");
   if (!f) {
     snprintf(err, errlen, "%s: cannot write: %s", path, hd_strerror(errno, (char[128]){""}, 128));
@@ -24,9 +28,11 @@ int rd_png_write(const char *path, const unsigned char *rgb, int width, int heig
     return HD_ENOMEM;
   }
   if (setjmp(png_jmpbuf(png))) {
+    int e = errno; /* libpng's write callback failed: the stdio error's cause */
     png_destroy_write_struct(&png, &info);
     fclose(f);
-    snprintf(err, errlen, "%s: PNG write failed", path);
+    unlink(path); /* no partial or empty frame is left behind */
+    snprintf(err, errlen, "%s: cannot write: %s", path, hd_strerror(e ? e : EIO, (char[128]){""}, 128));
     return HD_EIO;
   }
   png_init_io(png, f);
@@ -38,8 +44,12 @@ int rd_png_write(const char *path, const unsigned char *rgb, int width, int heig
   for (int y = 0; y < height; y++) png_write_row(png, (png_const_bytep)(rgb + 3 * (size_t)width * y));
   png_write_end(png, NULL);
   png_destroy_write_struct(&png, &info);
-  if (fclose(f) != 0) {
-    snprintf(err, errlen, "%s: write failed: %s", path, hd_strerror(errno, (char[128]){""}, 128));
+  errno = 0;
+  int bad = ferror(f), e = errno;
+  if (fclose(f) != 0 || bad) {
+    e = e ? e : errno;
+    unlink(path);
+    snprintf(err, errlen, "%s: cannot write: %s", path, hd_strerror(e ? e : EIO, (char[128]){""}, 128));
     return HD_EIO;
   }
   return 0;

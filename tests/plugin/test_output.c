@@ -16,7 +16,10 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <signal.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 /* A floating 10 m box released 0.5 m high (box_heave.yaml's numbers; that
  * file was not there when this test was written, and a test reads best with
@@ -432,6 +435,121 @@ static void test_null_and_bad_input(void **state) {
   rmtree(dir);
 }
 
+/* Every line after the header: exactly the header's number of fields and a
+ * final newline; returns the number of rows, -1 if any is partial. */
+static long whole_rows(const char *path, int header_lines, char sep) {
+  FILE *f = fopen(path, "rb");
+  if (!f) return -1;
+  char *line = NULL;
+  size_t cap = 0;
+  ssize_t len;
+  long rows = 0, fields = -1;
+  int ln = 0, bad = 0;
+  while ((len = getline(&line, &cap, f)) != -1) {
+    ln++;
+    long nf = 1;
+    for (ssize_t i = 0; i < len; i++) nf += line[i] == sep;
+    if (ln == header_lines - (sep == '\t' ? 1 : 0)) fields = nf; /* the names line */
+    if (ln <= header_lines) continue;
+    if (line[len - 1] != '\n' || nf != fields) bad = 1;
+    rows++;
+  }
+  free(line);
+  fclose(f);
+  return bad ? -1 : rows;
+}
+
+/* Issue 21: a full disk gave "write failed" without the cause and cut the last
+ * row mid-number. A file-size limit (RLIMIT_FSIZE, SIGXFSZ ignored as the CLI
+ * does: the write fails with EFBIG half way through a row) stands in for the
+ * full disk: the file keeps only whole rows, the message names the file, the
+ * cause and what was kept, and every later write fails the same way. The
+ * header hitting a full device (/dev/full: ENOSPC) is an error of the open. */
+static void test_write_errors(void **state) {
+  (void)state;
+  const char *sets[] = {"outputs.formats=[out, csv]"};
+  fixture f;
+  build(&f, sets, 1);
+  char dir[2048], err[2048] = "";
+  tmpdir(dir, sizeof dir);
+  void (*old)(int) = signal(SIGXFSZ, SIG_IGN);
+  struct rlimit keep, lim;
+  assert_int_equal(getrlimit(RLIMIT_FSIZE, &keep), 0);
+  lim = keep;
+  lim.rlim_cur = 20000; /* bytes: the header and some rows of every channel */
+  assert_int_equal(setrlimit(RLIMIT_FSIZE, &lim), 0);
+  hd_writer *w = hd_writer_open(f.sim, dir, err, sizeof err);
+  if (!w) print_error("%s\n", err);
+  assert_non_null(w);
+  int rc = 0;
+  long k;
+  for (k = 0; k < 100000 && rc == 0; k++) {
+    rc = hd_writer_write(w, f.sim);
+    if (rc == 0) assert_int_equal(hd_sim_step(f.sim), 0);
+  }
+  assert_int_equal(setrlimit(RLIMIT_FSIZE, &keep), 0);
+  assert_int_equal(rc, HD_EIO);
+  printf("%s\n", hd_writer_error(w));
+  char want[2300];
+  snprintf(want, sizeof want, "cannot write '%s/box.out': File too large (it keeps its %ld whole rows, to t = ",
+           dir, hd_writer_rows(w));
+  assert_non_null(strstr(hd_writer_error(w), want));
+  long rows = hd_writer_rows(w);
+  assert_true(rows > 2);
+  assert_int_equal(hd_writer_write(w, f.sim), HD_EIO); /* stays failed */
+  assert_int_equal(hd_writer_close(w), 0);
+  char path[2300];
+  snprintf(path, sizeof path, "%s/box.out", dir);
+  assert_int_equal(whole_rows(path, 8, '\t'), rows);
+  snprintf(path, sizeof path, "%s/box.csv", dir);
+  assert_true(whole_rows(path, 1, ',') >= rows); /* the .csv (written second) got this row too, or not */
+  signal(SIGXFSZ, old);
+  /* a device with no room at all: the header fails, naming the file and the cause */
+  snprintf(path, sizeof path, "%s/full", dir);
+  assert_int_equal(mkdir(path, 0777), 0);
+  snprintf(path, sizeof path, "%s/full/box.out", dir);
+  assert_int_equal(symlink("/dev/full", path), 0);
+  snprintf(path, sizeof path, "%s/full", dir);
+  assert_null(hd_writer_open(f.sim, path, err, sizeof err));
+  printf("%s\n", err);
+  assert_non_null(strstr(err, "/full/box.out': No space left on device"));
+  teardown_fixture(&f);
+  rmtree(dir);
+}
+
+/* Issue 21: the .out date line differed between runs; with SOURCE_DATE_EPOCH
+ * (what --deterministic sets) it is that time, UTC, and two writes give the
+ * same bytes. A value that is not a count of seconds is an error. */
+static void test_date_from_source_date_epoch(void **state) {
+  (void)state;
+  fixture f;
+  build(&f, NULL, 0);
+  char dir[2048], err[2048] = "", path[2300];
+  tmpdir(dir, sizeof dir);
+  char *old = getenv("SOURCE_DATE_EPOCH") ? strdup(getenv("SOURCE_DATE_EPOCH")) : NULL;
+  setenv("SOURCE_DATE_EPOCH", "1700000000", 1); /* 14-Nov-2023 22:13:20 UTC */
+  hd_writer *w = hd_writer_open(f.sim, dir, err, sizeof err);
+  assert_non_null(w);
+  assert_int_equal(hd_writer_write(w, f.sim), 0);
+  assert_int_equal(hd_writer_close(w), 0);
+  snprintf(path, sizeof path, "%s/box.out", dir);
+  FILE *fp = fopen(path, "r");
+  assert_non_null(fp);
+  char line[256] = "";
+  assert_non_null(fgets(line, sizeof line, fp)); /* blank */
+  assert_non_null(fgets(line, sizeof line, fp));
+  fclose(fp);
+  assert_string_equal(line, "Predictions were generated on 14-Nov-2023 at 22:13:20 using hydrode " HD_VERSION_STRING "\n");
+  setenv("SOURCE_DATE_EPOCH", "soon", 1);
+  assert_null(hd_writer_open(f.sim, dir, err, sizeof err));
+  assert_non_null(strstr(err, "SOURCE_DATE_EPOCH 'soon' is not a whole number of seconds"));
+  if (old) setenv("SOURCE_DATE_EPOCH", old, 1);
+  else unsetenv("SOURCE_DATE_EPOCH");
+  free(old);
+  teardown_fixture(&f);
+  rmtree(dir);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_write_and_read_back),
@@ -439,6 +557,8 @@ int main(void) {
       cmocka_unit_test(test_select_glob_order_dedup),
       cmocka_unit_test(test_select_unknown_channel),
       cmocka_unit_test(test_null_and_bad_input),
+      cmocka_unit_test(test_write_errors),
+      cmocka_unit_test(test_date_from_source_date_epoch),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
