@@ -41,10 +41,11 @@ int app_is_mesh_file(const char *path);
 struct hd_model;
 void app_warn_scene(const struct hd_model *m);
 
-/* app/signals.c: SIGINT/SIGTERM noted (not fatal) from install on, SIGXFSZ
- * ignored; the signal caught (0: none); its name for messages. A command
- * stopped by one returns 128 + the signal. */
+/* app/signals.c: SIGINT/SIGTERM noted (not fatal) from install on; the
+ * signal caught (0: none); its name for messages. A command stopped by one
+ * returns 128 + the signal. SIGXFSZ ignored (main, for every command). */
 void app_signals_install(void);
+void app_signals_ignore_xfsz(void);
 int app_signal_caught(void);
 const char *app_signal_name(int sig);
 

@@ -195,6 +195,7 @@ void openblas_set_num_threads(int num_threads);
 
 int main(int argc, char **argv) {
   openblas_set_num_threads(1);
+  app_signals_ignore_xfsz(); /* a file-size limit: a write error with a message, not a kill */
   if (argc < 2 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "--help") == 0) {
     usage(stdout);
     return APP_EXIT_OK;

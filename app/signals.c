@@ -2,8 +2,8 @@
  * signal; the step loop stops after the step it is in (its row written
  * whole), then the outputs are closed and the video finalised as after a
  * normal end, and the command exits 128 + the signal (130, 143). SIGXFSZ is
- * ignored, so a file-size limit is a write error (EFBIG) the writers report,
- * not a silent kill. */
+ * ignored from the start of every command, so a file-size limit is a write
+ * error (EFBIG) the writers report, not a silent kill. */
 #define _POSIX_C_SOURCE 200809L
 
 #include "app/cli.h"
@@ -23,8 +23,9 @@ void app_signals_install(void) {
   sa.sa_flags = SA_RESTART;
   sigaction(SIGINT, &sa, NULL);
   sigaction(SIGTERM, &sa, NULL);
-  signal(SIGXFSZ, SIG_IGN);
 }
+
+void app_signals_ignore_xfsz(void) { signal(SIGXFSZ, SIG_IGN); }
 
 int app_signal_caught(void) { return caught; }
 

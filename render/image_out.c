@@ -12,6 +12,13 @@
 #include "hydrode/hd_error.h"
 #include "render/render_internal.h"
 
+/* libpng's default handlers print to stderr: the message we return says it */
+static void png_fail(png_structp png, png_const_charp msg) {
+  (void)msg;
+  png_longjmp(png, 1);
+}
+static void png_quiet(png_structp png, png_const_charp msg) { (void)png, (void)msg; }
+
 int rd_png_write(const char *path, const unsigned char *rgb, int width, int height, char *err, size_t errlen) {
   errno = 0;
   FILE *f = fopen(path, "wb");
@@ -19,7 +26,7 @@ int rd_png_write(const char *path, const unsigned char *rgb, int width, int heig
     snprintf(err, errlen, "%s: cannot write: %s", path, hd_strerror(errno, (char[128]){""}, 128));
     return HD_EIO;
   }
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, png_fail, png_quiet);
   png_infop info = png ? png_create_info_struct(png) : NULL;
   if (!png || !info) {
     png_destroy_write_struct(&png, NULL);

@@ -140,6 +140,41 @@ static void test_run_box_heave(void **state) {
   rmtree(dir);
 }
 
+/* Issue 21: .out files were never byte-identical between runs (the date line).
+ * With --deterministic two runs, a second apart, give the same bytes, dated
+ * 1970-01-01 (SOURCE_DATE_EPOCH 0); SOURCE_DATE_EPOCH set by the caller wins. */
+static void test_deterministic(void **state) {
+  (void)state;
+  char dir[2048], args[4096], a[4200], b[4200];
+  tmpdir(dir, sizeof dir);
+  for (int k = 0; k < 2; k++) {
+    snprintf(args, sizeof args, "run '%s/box_heave.yaml' -o '%s/run%d' -q --deterministic", HD_TEST_SCENES, dir, k);
+    cli_result r = run_cli(dir, args);
+    assert_int_equal(r.code, 0);
+    result_free(&r);
+    if (k == 0) sleep(1);
+  }
+  snprintf(a, sizeof a, "%s/run0/box_heave.out", dir);
+  snprintf(b, sizeof b, "%s/run1/box_heave.out", dir);
+  char *x = slurp(a), *y = slurp(b);
+  assert_true(strlen(x) > 1000);
+  assert_string_equal(x, y);
+  assert_non_null(strstr(x, "Predictions were generated on 01-Jan-1970 at 00:00:00 using hydrode"));
+  free(x);
+  free(y);
+  snprintf(args, sizeof args, "run '%s/box_heave.yaml' -o '%s/run2' -q --deterministic", HD_TEST_SCENES, dir);
+  setenv("SOURCE_DATE_EPOCH", "86400", 1);
+  cli_result r = run_cli(dir, args);
+  unsetenv("SOURCE_DATE_EPOCH");
+  assert_int_equal(r.code, 0);
+  result_free(&r);
+  snprintf(a, sizeof a, "%s/run2/box_heave.out", dir);
+  x = slurp(a);
+  assert_non_null(strstr(x, "Predictions were generated on 02-Jan-1970 at 00:00:00"));
+  free(x);
+  rmtree(dir);
+}
+
 /* ---- (c) a bad override names its key ------------------------------------ */
 
 static void test_bad_override(void **state) {
@@ -317,6 +352,7 @@ int main(void) {
       cmocka_unit_test(test_usage),
       cmocka_unit_test(test_bad_scenes),
       cmocka_unit_test(test_run_box_heave),
+      cmocka_unit_test(test_deterministic),
       cmocka_unit_test(test_bad_override),
       cmocka_unit_test(test_equilibrium_warning),
       cmocka_unit_test(test_channels),

@@ -194,7 +194,7 @@ static void blades_turn_with_azimuth(void **state) {
   const double w0 = 0.5;
   hd_model *m = tu_model("simulation: {dt: 0.01, duration: 10}\n"
                          "environment: {g: 0}\n"
-                         "bodies: [{name: rotor, mass: 1000, center_of_mass: [0, 0, 90], inertia: [3000, 1000, 1000],"
+                         "bodies: [{name: rotor, mass: 1000, center_of_mass: [0, 0, 90], inertia: [3000, 1500, 1500],"
                          " initial_velocity: [0, %g, 0, %g, 0, 0]}]\n"
                          "render:\n"
                          "  width: 240\n"
@@ -262,7 +262,7 @@ static void pm_values(const void *self, const hd_model *m, double t, const hd_bo
 static int blade_width(double pitch_deg, int y) {
   hd_model *m = tu_model("simulation: {dt: 0.01, duration: 1}\n"
                          "environment: {g: 0}\n"
-                         "bodies: [{name: rotor, mass: 1000, center_of_mass: [0, 0, 90], inertia: [3000, 1000, 1000]}]\n"
+                         "bodies: [{name: rotor, mass: 1000, center_of_mass: [0, 0, 90], inertia: [3000, 1500, 1500]}]\n"
                          "render:\n"
                          "  width: 480\n"
                          "  height: 480\n"
