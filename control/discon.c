@@ -8,6 +8,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -132,7 +133,20 @@ static int map_swap(hd_discon *d) {
 /* dlopen the library and find its function. With `fresh` (a reset) or when
  * the library is already in the process (isolate), a private copy of the file
  * is loaded, so that it starts with its own, untouched static data. */
+static pthread_mutex_t load_lock = PTHREAD_MUTEX_INITIALIZER;
+static int load_locked(hd_discon *d, int fresh, void **handle, discon_fn *fn, char *err, size_t errlen);
+
+/* "Already loaded?" and the dlopen that follows are one step: two controllers
+ * made on two threads at once must not both find the library absent and then
+ * share one copy. */
 static int load(hd_discon *d, int fresh, void **handle, discon_fn *fn, char *err, size_t errlen) {
+  pthread_mutex_lock(&load_lock);
+  int rc = load_locked(d, fresh, handle, fn, err, errlen);
+  pthread_mutex_unlock(&load_lock);
+  return rc;
+}
+
+static int load_locked(hd_discon *d, int fresh, void **handle, discon_fn *fn, char *err, size_t errlen) {
   const char *lib = d->path, *proc = d->proc;
   const char *p = d->open_path;
   char copy[4096] = "";

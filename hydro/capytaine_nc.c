@@ -10,6 +10,7 @@
 
 #include "hydro/hydro_db.h"
 #include <hydrode/hd_limits.h>
+#include <hdf5.h>
 #include <math.h>
 #include <netcdf.h>
 #include <pthread.h>
@@ -521,15 +522,20 @@ hd_hydro_db *hd_capytaine_read(const char *path, double rho, double g, char *err
   struct stat sb;
   c->fsize = stat(path, &sb) == 0 ? (double)sb.st_size : 0;
   hd_hydro_db *db = NULL;
-  /* libnetcdf is not thread-safe: one read at a time in the process */
+  /* libnetcdf is not thread-safe: one read at a time in the process. Under
+   * NetCDF-4 it probes HDF5 attributes that may be absent; HDF5's automatic
+   * error printing is per thread, and libnetcdf turns it off only on the
+   * thread that first used it: off here, on every thread. */
   pthread_mutex_lock(&netcdf_lock);
-  int st = nc_open(path, NC_NOWRITE, &c->nc);
-  if (st != NC_NOERR)
-    hd_db_error(err, errlen, "%s: cannot open as NetCDF: %s", path, nc_strerror(st));
-  else {
-    db = read_open(c, rho, g);
-    nc_close(c->nc);
-  }
+  H5E_BEGIN_TRY {
+    int st = nc_open(path, NC_NOWRITE, &c->nc);
+    if (st != NC_NOERR)
+      hd_db_error(err, errlen, "%s: cannot open as NetCDF: %s", path, nc_strerror(st));
+    else {
+      db = read_open(c, rho, g);
+      nc_close(c->nc);
+    }
+  } H5E_END_TRY;
   pthread_mutex_unlock(&netcdf_lock);
   for (int r = 0; r < NROLE; r++)
     free(c->map[r]);

@@ -2,6 +2,7 @@
  * success, and its world/body/joint handles. */
 #include "plugin/ode_world.h"
 
+#include <pthread.h>
 #include <hydrode/hd_error.h>
 #include <ode/ode.h>
 #include <stdio.h>
@@ -28,6 +29,10 @@ struct hd_ode_world {
   hd_body_state *ground;  /* initial states, kept for grounded bodies */
   double *snap;           /* 13 per ODE body: pos, quat, linvel, angvel */
 };
+
+/* ODE's init counter and its global tables (the hydrode thread-safety
+ * contract in hydrode.h). */
+static pthread_mutex_t ode_init_lock = PTHREAD_MUTEX_INITIALIZER;
 
 static void place_body(dBodyID b, const double com[3], const double q[4], const double v[3],
                        const double w[3]) {
@@ -105,9 +110,12 @@ hd_ode_world *hd_ode_world_create(const hd_model *m, const hd_body_state *init, 
   if (!w->ib_cluster || !w->cluster_ib || !w->body || !w->joint || !w->snap || !w->ground) goto nomem;
   memcpy(w->ground, init, sizeof(hd_body_state) * (size_t)m->nbody);
   /* ODE keeps a process-wide reference count for its own tables; one
-   * init/close pair per world keeps two sims independent. */
+   * init/close pair per world keeps two sims independent. The count is not
+   * atomic: sims made or freed on two threads at once take turns here. */
+  pthread_mutex_lock(&ode_init_lock);
   dInitODE2(0);
   w->world = dWorldCreate();
+  pthread_mutex_unlock(&ode_init_lock);
   dWorldSetGravity(w->world, 0, 0, 0); /* gravity is a force module */
   dWorldSetAutoDisableFlag(w->world, 0);
   for (int c = 0; c < nc; c++) {
@@ -160,8 +168,10 @@ nomem:
 void hd_ode_world_destroy(hd_ode_world *w) {
   if (!w) return;
   if (w->world) {
+    pthread_mutex_lock(&ode_init_lock);
     dWorldDestroy(w->world); /* frees its bodies and joints */
     dCloseODE();
+    pthread_mutex_unlock(&ode_init_lock);
   }
   hd_clusters_free(&w->cl);
   free(w->ib_cluster);
