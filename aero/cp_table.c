@@ -8,6 +8,7 @@
 #include "aero/rotor_disk.h"
 
 #include <hydrode/hd_error.h>
+#include <hydrode/hd_limits.h>
 
 #include <ctype.h>
 #include <errno.h>
@@ -15,6 +16,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -58,6 +60,7 @@ typedef struct rd {
   int line;         /* number of the line in buf */
   char buf[LINE_MAX_LEN];
   int pushed;       /* buf holds a line not yet consumed */
+  int toolong;      /* the read stopped at a line longer than buf (message in err) */
   char *err;
   size_t errlen;
 } rd;
@@ -70,6 +73,12 @@ static int rd_next(rd *r) {
   if (!fgets(r->buf, sizeof r->buf, r->f))
     return 0;
   r->line++;
+  /* a longer line would be read as two: refused (the callers see it as text) */
+  if (!strchr(r->buf, '\n') && !feof(r->f)) {
+    snprintf(r->err, r->errlen, "%s:%d: line longer than %d characters", r->path, r->line, LINE_MAX_LEN - 2);
+    r->toolong = 1;
+    return 0;
+  }
   return 1;
 }
 
@@ -152,6 +161,10 @@ static int read_vector(rd *r, const char *what, double **out, int *n) {
     parse_numbers(tmp, v + cnt, k, &bad);
     cnt += k;
   }
+  if (r->toolong) {
+    free(v);
+    return HD_EINVAL;
+  }
   if (cnt == 0) {
     free(v);
     return fail(r, "%s has no values", what, 0, 0);
@@ -187,6 +200,8 @@ static int read_matrix(rd *r, const char *what, int rows, int cols, double *m) {
     }
     i++;
   }
+  if (r->toolong)
+    return HD_EINVAL;
   if (i < rows) {
     char msg[256];
     snprintf(msg, sizeof msg, "%s has %d rows, expected %d (one per TSR)", what, i, rows);
@@ -261,6 +276,14 @@ int hd_cp_table_read(const char *path, hd_cp_table *t, char *err, size_t errlen)
                                                                   : "TSR vector", (ia ? ia : ib) + 1, 0);
           break;
         }
+        /* three nt x np matrices of numbers of two bytes at least ("0 ") must fit in the file */
+        struct stat st;
+        double need = 6.0 * nt * np;
+        if ((fstat(fileno(r->f), &st) == 0 && need > (double)st.st_size) ||
+            need / 2 * sizeof(double) > (double)HD_MAX_ALLOC_BYTES) {
+          rc = fail(r, "%s: %d TSR x %d pitch values per table, more than the file holds", "vectors", nt, np);
+          break;
+        }
         if (hd_cp_table_alloc(t, nt, np)) {
           rc = HD_ENOMEM;
           snprintf(err, errlen, "%s: out of memory", path);
@@ -275,6 +298,8 @@ int hd_cp_table_read(const char *path, hd_cp_table *t, char *err, size_t errlen)
       have[sec - 4] = 1;
     }
   }
+  if (rc == 0 && r->toolong)
+    rc = HD_EINVAL; /* the message is in err */
   if (rc == 0) {
     const char *missing = !pitch ? "the pitch angle vector" : !tsr ? "the TSR vector"
                           : !have[0] ? "the power coefficient matrix"

@@ -31,6 +31,11 @@ int hd_hh_read(const char *path, double **rows, int *nrow, char *err, size_t err
   double *d = NULL;
   while (fgets(line, sizeof line, f)) {
     lineno++;
+    if (!strchr(line, '\n') && !feof(f)) { /* a longer line would be read as two */
+      if (err && errlen) snprintf(err, errlen, "%s:%d: line longer than %d characters", path, lineno, (int)sizeof line - 2);
+      rc = HD_ESCENE;
+      break;
+    }
     char *s = line;
     while (*s == ' ' || *s == '\t' || *s == '\r' || *s == '\n') s++;
     if (!*s || *s == '!' || *s == '#' || *s == '%') continue;

@@ -186,6 +186,22 @@ static void errors(void **state) {
                "# Pitch angle vector\n0 5\n# TSR vector\n6 4\n# Power coefficient\n1 1\n1 1\n",
                ":4: TSR vector must strictly increase (entry 2)");
   expect_error("early.txt", "# Power coefficient\n1 1\n", ":1: power coefficient before the pitch");
+  /* vectors of 3000 pitch angles and TSRs in a 30 KB file asked for three 3000 x 3000
+   * matrices (216 MB) before a row was read: the file must be able to hold them */
+  static char big[65536];
+  size_t at = (size_t)snprintf(big, sizeof big, "# Pitch angle vector\n");
+  for (int k = 0; k < 3000; k++) at += (size_t)snprintf(big + at, sizeof big - at, "%d ", k);
+  at += (size_t)snprintf(big + at, sizeof big - at, "\n# TSR vector\n");
+  for (int k = 0; k < 3000; k++) at += (size_t)snprintf(big + at, sizeof big - at, "%d ", k + 1);
+  snprintf(big + at, sizeof big - at, "\n# Power coefficient\n0 0\n");
+  expect_error("huge.txt", big, ":5: vectors: 3000 TSR x 3000 pitch values per table, more than the file holds");
+  /* a line longer than the reader's buffer is refused, not read as two */
+  static char wide[70000];
+  memset(wide, ' ', sizeof wide - 2);
+  memcpy(wide, "# Pitch angle vector\n0 5", 24);
+  wide[sizeof wide - 2] = '\n';
+  wide[sizeof wide - 1] = '\0';
+  expect_error("wide.txt", wide, ":2: line longer than 65534 characters");
   char err[512];
   hd_cp_table t;
   assert_int_equal(hd_cp_table_read("/nonexistent/cp.txt", &t, err, sizeof err), HD_EIO);

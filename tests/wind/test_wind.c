@@ -163,6 +163,14 @@ static void test_hh_file(void **state) {
   snprintf(path, sizeof path, "%s/hh_bad.yaml", dir);
   assert_null(hd_model_load(path, NULL, 0, err, sizeof err));
   assert_non_null(strstr(err, "bad.hh:3: expected 8 or 9 columns"));
+  /* a row longer than the reader's 4096-byte line was read as two rows */
+  static char wide[6000];
+  snprintf(wide, sizeof wide, "0 10 0 0 0 0 0 0%*s\n5 10 0 0 0 0 0 0\n", 5000, "");
+  assert_int_equal(tu_write_file(dir, "wide.hh", wide), 0);
+  assert_int_equal(tu_write_file(dir, "hh_wide.yaml", BODY "wind: {type: hh, file: wide.hh, reference_height: 90}\n"), 0);
+  snprintf(path, sizeof path, "%s/hh_wide.yaml", dir);
+  assert_null(hd_model_load(path, NULL, 0, err, sizeof err));
+  assert_non_null(strstr(err, "wide.hh:1: line longer than 4094 characters"));
   assert_int_equal(tu_write_file(dir, "back.hh", "0 10 0 0 0 0 0 0\n0 10 0 0 0 0 0 0\n"), 0);
   assert_int_equal(tu_write_file(dir, "hh_back.yaml",
                                  BODY "wind: {type: hh, file: back.hh, reference_height: 90}\n"),
