@@ -68,6 +68,32 @@ static __attribute__((unused)) int tu_write_file(const char *dir, const char *na
   return fclose(f) == 0 ? 0 : -1;
 }
 
+/* Rows after `header_lines` header lines of a written table (.out: 8, tab
+ * separated, the names on line 7; .csv: 1, commas, the names on line 1):
+ * their count, or -1 if any row is not whole (a field count other than the
+ * names line's, or no final newline) or the file cannot be read. */
+static __attribute__((unused)) long tu_whole_rows(const char *path, int header_lines, char sep) {
+  FILE *f = fopen(path, "rb");
+  if (!f) return -1;
+  char *line = NULL;
+  size_t cap = 0;
+  ssize_t len;
+  long rows = 0, fields = -1;
+  int ln = 0, bad = 0;
+  const int names = sep == '\t' ? header_lines - 1 : header_lines;
+  while ((len = getline(&line, &cap, f)) != -1) {
+    long nf = 1;
+    for (ssize_t i = 0; i < len; i++) nf += line[i] == sep;
+    if (++ln == names) fields = nf;
+    if (ln <= header_lines) continue;
+    if (line[len - 1] != '\n' || nf != fields) bad = 1;
+    rows++;
+  }
+  free(line);
+  fclose(f);
+  return bad ? -1 : rows;
+}
+
 /* Path of the ITI barge WAMIT root in the shared reference data, or NULL
  * when the folder is absent (the test then skips; with CI set it fails). */
 static __attribute__((unused)) const char *tu_iti_wamit(void) {

@@ -25,6 +25,9 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "test_cli_util.h"
+#include "test_util.h"
+
 static void tmpdir(char *buf, size_t len) {
   snprintf(buf, len, "%s/test_signals_XXXXXX", HD_BUILD_DIR);
   assert_non_null(mkdtemp(buf));
@@ -57,40 +60,6 @@ static pid_t start(const char *const *args, const char *errfile, long fsize) {
 static long file_size(const char *path) {
   struct stat st;
   return stat(path, &st) == 0 ? (long)st.st_size : -1;
-}
-
-static char *slurp(const char *path) {
-  FILE *f = fopen(path, "rb");
-  char *buf = calloc(1, 1 << 20);
-  if (f && buf) {
-    size_t n = fread(buf, 1, (1 << 20) - 1, f);
-    buf[n] = '\0';
-  }
-  if (f) fclose(f);
-  return buf;
-}
-
-/* Rows after the .out's 8 header lines, -1 if any is not whole (its field count that of
- * the names line, a final newline). */
-static long whole_rows(const char *path) {
-  FILE *f = fopen(path, "rb");
-  if (!f) return -1;
-  char *line = NULL;
-  size_t cap = 0;
-  ssize_t len;
-  long rows = 0, fields = -1;
-  int ln = 0, bad = 0;
-  while ((len = getline(&line, &cap, f)) != -1) {
-    long nf = 1;
-    for (ssize_t i = 0; i < len; i++) nf += line[i] == '\t';
-    if (++ln == 7) fields = nf;
-    if (ln <= 8) continue;
-    if (line[len - 1] != '\n' || nf != fields) bad = 1;
-    rows++;
-  }
-  free(line);
-  fclose(f);
-  return bad ? -1 : rows;
 }
 
 /* Seconds of video libavformat (what ffprobe reads) finds in the file, -1 if it cannot open
@@ -140,7 +109,7 @@ static void stop_run(int sig, int code) {
   assert_int_equal(WEXITSTATUS(st), code);
   assert_non_null(strstr(err, sig == SIGINT ? "stopped by SIGINT at t = " : "stopped by SIGTERM at t = "));
   assert_non_null(strstr(err, "(finalised); every output closed"));
-  long rows = whole_rows(out), frames = 0;
+  long rows = tu_whole_rows(out, 8, '\t'), frames = 0;
   double secs = video_seconds(mp4, &frames);
   printf("%ld whole rows, video %.3f s (%ld frames)\n", rows, secs, frames);
   assert_true(rows > 10);
@@ -179,7 +148,7 @@ static void test_file_size_limit(void **state) {
   assert_true(WIFEXITED(st));
   assert_int_equal(WEXITSTATUS(st), 1);
   assert_non_null(strstr(err, "box_heave.out': File too large (it keeps its"));
-  long rows = whole_rows(out);
+  long rows = tu_whole_rows(out, 8, '\t');
   printf("%ld whole rows in %ld bytes\n", rows, file_size(out));
   assert_true(rows > 3 && file_size(out) <= 20000);
   free(err);

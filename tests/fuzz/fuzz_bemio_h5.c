@@ -22,7 +22,7 @@
 #include <math.h>
 
 #include "hydro/bemio_h5.h"
-#include "hydro/hydro_db.h"
+#include "tests/fuzz/fuzz_db.h"
 
 static const char *const PATHS[] = {
     "/simulation_parameters/rho", "/simulation_parameters/g", "/simulation_parameters/w",
@@ -141,19 +141,6 @@ static void build(const char *file, fz_stream *s) {
   H5Fclose(f);
 }
 
-static void check_db(const hd_hydro_db *db) {
-  size_t n = (size_t)db->ndof;
-  const double *arr[] = {db->A, db->B, db->X_re, db->X_im, db->C, db->w, db->wx};
-  size_t len[] = {(size_t)db->nw * n * n, (size_t)db->nw * n * n, (size_t)db->nwx * db->nhead * n,
-                  (size_t)db->nwx * db->nhead * n, db->has_C ? n * n : 0, (size_t)db->nw, (size_t)db->nwx};
-  for (size_t a = 0; a < sizeof arr / sizeof arr[0]; a++)
-    for (size_t i = 0; arr[a] && i < len[a]; i++)
-      if (!isfinite(arr[a][i])) {
-        fprintf(stderr, "fuzz: database array %zu holds a non-finite value\n", a);
-        abort();
-      }
-}
-
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   static int quiet;
   if (!quiet) {
@@ -170,7 +157,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   build(path, &s);
   hd_hydro_db *db = hd_bemio_read(path, err, sizeof err);
   fz_check(!db, err);
-  if (db) check_db(db);
+  if (db) fz_check_db(db);
   hd_hydro_db_free(db);
   return 0;
 }

@@ -22,7 +22,7 @@
 #include <netcdf.h>
 
 #include "hydro/capytaine_nc.h"
-#include "hydro/hydro_db.h"
+#include "tests/fuzz/fuzz_db.h"
 
 static const char *const DIMNAMES[] = {"omega", "wave_direction", "influenced_dof", "radiating_dof",
                                        "complex", "water_depth", "name_length"};
@@ -126,18 +126,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   build(path, &s);
   hd_hydro_db *db = hd_capytaine_read(path, 1025, 9.81, err, sizeof err);
   fz_check(!db, err);
-  if (db) {
-    size_t n = (size_t)db->ndof;
-    const double *arr[] = {db->A, db->B, db->X_re, db->X_im};
-    size_t cnt[] = {(size_t)db->nw * n * n, (size_t)db->nw * n * n, (size_t)db->nwx * db->nhead * n,
-                    (size_t)db->nwx * db->nhead * n};
-    for (int a = 0; a < 4; a++)
-      for (size_t i = 0; arr[a] && i < cnt[a]; i++)
-        if (!isfinite(arr[a][i])) {
-          fprintf(stderr, "fuzz: database array %d holds a non-finite value\n", a);
-          abort();
-        }
-  }
+  if (db) fz_check_db(db);
   hd_hydro_db_free(db);
   return 0;
 }

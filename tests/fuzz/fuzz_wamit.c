@@ -6,7 +6,7 @@
 
 #include <math.h>
 
-#include "hydro/hydro_db.h"
+#include "tests/fuzz/fuzz_db.h"
 
 #ifndef FZ_EXT
 #error define FZ_EXT
@@ -15,14 +15,6 @@
 static const char one[] =
     "  -1.0 1 1 1.0E+00\n   0.0 1 1 2.0E+00\n  10.0 1 1 1.5E+00 1.0E-01\n   5.0 1 1 1.4E+00 2.0E-01\n"
     "  10.0 6 6 1.0E+00 1.0E-01\n   5.0 6 6 1.0E+00 1.0E-01\n";
-
-static void check_finite(const double *v, size_t n) {
-  for (size_t i = 0; v && i < n; i++)
-    if (!isfinite(v[i])) {
-      fprintf(stderr, "fuzz: the database holds a non-finite value\n");
-      abort();
-    }
-}
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   static int ready;
@@ -35,17 +27,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   snprintf(root, sizeof root, "%s/db", fz_dir());
   hd_hydro_db *db = hd_wamit_read(root, 1025, 9.80665, 1, err, sizeof err);
   fz_check(!db, err);
-  if (db) {
-    size_t n = (size_t)db->ndof;
-    check_finite(db->A, (size_t)db->nw * n * n);
-    check_finite(db->B, (size_t)db->nw * n * n);
-    check_finite(db->X_re, (size_t)db->nwx * db->nhead * n);
-    check_finite(db->X_im, (size_t)db->nwx * db->nhead * n);
-    check_finite(db->C, db->has_C ? n * n : 0);
-    check_finite(db->D, db->has_drift ? (size_t)db->nwd * db->nheadd * n : 0);
-    check_finite(db->wd, db->has_drift ? (size_t)db->nwd : 0);
-    check_finite(db->headd, db->has_drift ? (size_t)db->nheadd : 0);
-  }
+  if (db) fz_check_db(db);
   hd_hydro_db_free(db);
   return 0;
 }

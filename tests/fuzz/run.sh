@@ -25,7 +25,9 @@ nice -n 15 cmake --build "$bf" -j"$jobs" --target hydrode_cli fuzz_seed_bemio fu
   $(printf 'fuzz_%s ' "${targets[@]}") > "$bf/build.log" 2>&1 || { tail -30 "$bf/build.log"; exit 2; }
 export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1:quarantine_size_mb=64:${ASAN_OPTIONS:-}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
-[ -d "$bf/seeds" ] || bash "$src/tests/fuzz/seeds.sh" "$bf" "$bf/seeds" > /dev/null
+for t in "${targets[@]}"; do
+  [ -d "$bf/seeds/$t" ] || { bash "$src/tests/fuzz/seeds.sh" "$bf" "$bf/seeds" > /dev/null; break; }
+done
 mkdir -p "$bf/artifacts"
 failed=0
 printf '%-13s %12s %9s %8s %s\n' target executions exec/s rss_MB result

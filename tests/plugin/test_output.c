@@ -10,6 +10,8 @@
 
 #include <hydrode/hydrode.h>
 
+#include "test_util.h"
+
 #include <ctype.h>
 #include <math.h>
 #include <stdio.h>
@@ -435,30 +437,6 @@ static void test_null_and_bad_input(void **state) {
   rmtree(dir);
 }
 
-/* Every line after the header: exactly the header's number of fields and a
- * final newline; returns the number of rows, -1 if any is partial. */
-static long whole_rows(const char *path, int header_lines, char sep) {
-  FILE *f = fopen(path, "rb");
-  if (!f) return -1;
-  char *line = NULL;
-  size_t cap = 0;
-  ssize_t len;
-  long rows = 0, fields = -1;
-  int ln = 0, bad = 0;
-  while ((len = getline(&line, &cap, f)) != -1) {
-    ln++;
-    long nf = 1;
-    for (ssize_t i = 0; i < len; i++) nf += line[i] == sep;
-    if (ln == header_lines - (sep == '\t' ? 1 : 0)) fields = nf; /* the names line */
-    if (ln <= header_lines) continue;
-    if (line[len - 1] != '\n' || nf != fields) bad = 1;
-    rows++;
-  }
-  free(line);
-  fclose(f);
-  return bad ? -1 : rows;
-}
-
 /* Issue 21: a full disk gave "write failed" without the cause and cut the last
  * row mid-number. A file-size limit (RLIMIT_FSIZE, SIGXFSZ ignored as the CLI
  * does: the write fails with EFBIG half way through a row) stands in for the
@@ -500,9 +478,9 @@ static void test_write_errors(void **state) {
   assert_int_equal(hd_writer_close(w), 0);
   char path[2300];
   snprintf(path, sizeof path, "%s/box.out", dir);
-  assert_int_equal(whole_rows(path, 8, '\t'), rows);
+  assert_int_equal(tu_whole_rows(path, 8, '\t'), rows);
   snprintf(path, sizeof path, "%s/box.csv", dir);
-  assert_true(whole_rows(path, 1, ',') >= rows); /* the .csv (written second) got this row too, or not */
+  assert_true(tu_whole_rows(path, 1, ',') >= rows); /* the .csv (written second) got this row too, or not */
   signal(SIGXFSZ, old);
   /* a device with no room at all: the header fails, naming the file and the cause */
   snprintf(path, sizeof path, "%s/full", dir);
