@@ -24,6 +24,7 @@ struct hd_ode_world {
   int *ib_cluster;        /* cluster of each ODE body */
   int *cluster_ib;        /* ODE body of each cluster, -1 if grounded */
   dWorldID world;
+  dThreadingImplementationID threading; /* this world's own (see create) */
   dBodyID *body;          /* per ODE body */
   dJointID *joint;        /* per model joint (0 when welded away) */
   hd_body_state *ground;  /* initial states, kept for grounded bodies */
@@ -116,6 +117,13 @@ hd_ode_world *hd_ode_world_create(const hd_model *m, const hd_body_state *init, 
   dInitODE2(0);
   w->world = dWorldCreate();
   pthread_mutex_unlock(&ode_init_lock);
+  /* A world without a threading implementation of its own steps through ODE's
+   * process-wide default one, whose job list is not safe for two worlds
+   * stepping on two threads (ODE INTERNAL ERROR in ReleaseAJob, seen by
+   * tests/plugin/test_threads.c): each world gets its own self-threaded one. */
+  w->threading = dThreadingAllocateSelfThreadedImplementation();
+  if (!w->threading) goto nomem;
+  dWorldSetStepThreadingImplementation(w->world, dThreadingImplementationGetFunctions(w->threading), w->threading);
   dWorldSetGravity(w->world, 0, 0, 0); /* gravity is a force module */
   dWorldSetAutoDisableFlag(w->world, 0);
   for (int c = 0; c < nc; c++) {
@@ -168,6 +176,11 @@ nomem:
 void hd_ode_world_destroy(hd_ode_world *w) {
   if (!w) return;
   if (w->world) {
+    dWorldSetStepThreadingImplementation(w->world, NULL, NULL);
+    if (w->threading) {
+      dThreadingImplementationShutdownProcessing(w->threading);
+      dThreadingFreeImplementation(w->threading);
+    }
     pthread_mutex_lock(&ode_init_lock);
     dWorldDestroy(w->world); /* frees its bodies and joints */
     dCloseODE();
