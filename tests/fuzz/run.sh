@@ -4,6 +4,8 @@
 # the reliability rules: an input over 1 s (-timeout=1) or 500 MB
 # (-rss_limit_mb=500, -malloc_limit_mb=500) is a failure like a crash.
 # usage: tests/fuzz/run.sh SECONDS [TARGET...]      (targets without fuzz_)
+#        HD_FUZZ_RUNS=1000000 tests/fuzz/run.sh 5400  (each target stops at N executions,
+#                                                       SECONDS is then a cap)
 # Builds build-fuzz (clang, -DHD_FUZZ=ON) and the seeds (tests/fuzz/seeds.sh);
 # the growing corpus stays in build-fuzz/corpus, findings in
 # build-fuzz/artifacts. Prints executions, rate and peak memory per target;
@@ -30,14 +32,17 @@ for t in "${targets[@]}"; do
 done
 mkdir -p "$bf/artifacts"
 failed=0
-printf '%-13s %12s %9s %8s %s\n' target executions exec/s rss_MB result
+printf '%-13s %12s %9s %8s %8s %s\n' target executions exec/s rss_MB wall_s result
 for t in "${targets[@]}"; do
   mkdir -p "$bf/corpus/$t"
   log="$bf/artifacts/$t.log"
   set +e
-  nice -n 15 "$bf/fuzz/fuzz_$t" -max_total_time="$secs" -timeout=1 -rss_limit_mb=500 -malloc_limit_mb=500 \
+  runs=()
+  [ -n "${HD_FUZZ_RUNS:-}" ] && runs=(-runs="$HD_FUZZ_RUNS")
+  nice -n 15 "$bf/fuzz/fuzz_$t" -max_total_time="$secs" "${runs[@]}" -timeout=1 -rss_limit_mb=500 -malloc_limit_mb=500 \
     -print_final_stats=1 -artifact_prefix="$bf/artifacts/$t-" "$bf/corpus/$t" "$bf/seeds/$t" > "$log" 2>&1
   rc=$?
+  wall=$(( $(date +%s) - t0 ))
   set -e
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
@@ -47,6 +52,6 @@ for t in "${targets[@]}"; do
     result="FOUND (exit $rc): $(grep -m1 -E 'ERROR|SUMMARY|runtime error|Test unit written' "$log" || echo see log)"
     failed=1
   fi
-  printf '%-13s %12s %9s %8s %s\n' "$t" "${execs:-?}" "${rate:-?}" "${rss:-?}" "$result"
+  printf '%-13s %12s %9s %8s %8s %s\n' "$t" "${execs:-?}" "${rate:-?}" "${rss:-?}" "$wall" "$result"
 done
 exit $failed
