@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "hydrode/hd_error.h"
+#include "hydrode/hd_limits.h"
 #include "plugin/scene_hydro.h"
 #include "plugin/scene_mooring.h"
 #include "plugin/scene_turbine.h"
@@ -127,13 +128,15 @@ static int compile_bodies(const sc *c, const hd_ynode *root, hd_model *m) {
     return sc_fail(c, bs, "bodies", "expected a list of bodies, got %s",
                    sc_describe(bs, d, sizeof d));
   if (bs->n < 1) return sc_fail(c, bs, "bodies", "a scene needs at least one body");
-  for (int i = 0; i < bs->n; i++) nh += hd_ynode_get(bs->item[i], "hydro") != NULL;
-  m->body = calloc((size_t)bs->n, sizeof *m->body);
+  if ((rc = sc_check_count(c, bs, "bodies", "bodies", HD_MAX_BODIES))) return rc;
+  const int n = bs->n;
+  for (int i = 0; i < n; i++) nh += hd_ynode_get(bs->item[i], "hydro") != NULL;
+  m->body = calloc((size_t)n, sizeof *m->body);
   m->hydro = calloc((size_t)(nh ? nh : 1), sizeof *m->hydro);
   m->hydro_body = calloc((size_t)(nh ? nh : 1), sizeof *m->hydro_body);
   if (!m->body || !m->hydro || !m->hydro_body) return sc_nomem(c);
-  m->nbody = bs->n;
-  for (int i = 0; i < bs->n; i++)
+  m->nbody = n;
+  for (int i = 0; i < n; i++)
     if ((rc = compile_body(c, bs->item[i], i, m))) return rc;
   return 0;
 }
@@ -214,6 +217,7 @@ static int compile_joints(const sc *c, const hd_ynode *root, hd_model *m) {
     return sc_fail(c, js, "joints", "expected a list of joints, got %s",
                    sc_describe(js, d, sizeof d));
   if (js->n == 0) return 0;
+  if ((rc = sc_check_count(c, js, "joints", "joints", HD_MAX_JOINTS))) return rc;
   m->joint = calloc((size_t)js->n, sizeof *m->joint);
   if (!m->joint) return sc_nomem(c);
   m->njoint = js->n;

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "hydrode/hd_error.h"
+#include "hydrode/hd_limits.h"
 #include "hydro/hydro_db.h"
 #include "hydro/radiation.h"
 #include "hydro/radiation_irf.h"
@@ -128,6 +129,7 @@ static int compile_drag(const sc *c, const hd_ynode *h, const char *path, hd_lin
   sc_sub(kp, path, "drag");
   if (dl->kind != HD_YNODE_SEQ || dl->n < 1)
     return sc_fail(c, dl, kp, "expected a list of drag elements");
+  if ((rc = sc_check_count(c, dl, kp, "drag elements", HD_MAX_DRAG))) return rc;
   out->drag = calloc((size_t)dl->n, sizeof(hd_drag_def));
   if (!out->drag) return sc_nomem(c);
   out->ndrag = dl->n;

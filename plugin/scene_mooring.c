@@ -87,6 +87,7 @@ int hd_scene_compile_mooring(const sc *c, const hd_ynode *root, hd_model *m) {
     return sc_fail(c, ts, "mooring.line_types", "expected a list of line types");
   if (ls->kind != HD_YNODE_SEQ || ls->n < 1)
     return sc_fail(c, ls, "mooring.lines", "expected a list of lines");
+  if ((rc = sc_check_count(c, ls, "mooring.lines", "lines", HD_MAX_LINES))) return rc;
   m->line = calloc((size_t)ls->n, sizeof(hd_line_def));
   if (!m->line) return sc_nomem(c);
   for (int i = 0; i < ls->n; i++) {

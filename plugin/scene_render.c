@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "hydrode/hd_error.h"
+#include "hydrode/hd_limits.h"
 #include "hydrode/hd_render.h"
 
 hd_render_def hd_render_default(void) {
@@ -241,6 +242,8 @@ static int compile_shapes(const sc *c, const hd_ynode *s, const hd_model *m, hd_
   const char *p = "render.shapes";
   char ip[SC_PATH], dsc[64];
   if (s->kind != HD_YNODE_SEQ) return sc_fail(c, s, p, "expected a list of shapes, got %s", sc_describe(s, dsc, sizeof dsc));
+  int rc0 = sc_check_count(c, s, p, "shapes", HD_MAX_SHAPES);
+  if (rc0) return rc0;
   d->shape = calloc((size_t)(s->n > 0 ? s->n : 1), sizeof *d->shape);
   if (!d->shape) return sc_nomem(c);
   for (int i = 0; i < s->n; i++) {

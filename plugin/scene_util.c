@@ -190,6 +190,12 @@ int sc_get_number(const sc *c, const hd_ynode *map, const char *path, const char
   return 0;
 }
 
+/* A list of at most `max` entries (the documented limits of hd_limits.h). */
+int sc_check_count(const sc *c, const hd_ynode *list, const char *path, const char *what, int max) {
+  if (list->n <= max) return 0;
+  return sc_fail(c, list, path, "%d %s, more than the %d hydrode takes", list->n, what, max);
+}
+
 /* Optional whole number in [lo, hi] under `key` (checked before any cast). */
 int sc_get_int(const sc *c, const hd_ynode *map, const char *path, const char *key, int lo, int hi,
                int *out) {

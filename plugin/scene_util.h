@@ -42,6 +42,7 @@ int sc_as_choice(const sc *c, const hd_ynode *n, const char *path, const char *w
                  const char *const *choices, const char *expected, int *out);
 int sc_get_choice(const sc *c, const hd_ynode *map, const char *path, const char *key,
                   const char *const *choices, const char *expected, int *out);
+int sc_check_count(const sc *c, const hd_ynode *list, const char *path, const char *what, int max);
 int sc_get_int(const sc *c, const hd_ynode *map, const char *path, const char *key, int lo, int hi,
                int *out);
 int sc_get_number(const sc *c, const hd_ynode *map, const char *path, const char *key, double lo,

@@ -23,7 +23,13 @@
 #define HD_MAX_PANELS 1000000
 #endif
 
-/* Scene counts (docs/scene-reference.md). */
+/* Scene counts (docs/scene-reference.md). The sim's added-mass coupling holds
+ * four (6N)^2 matrices: 256 bodies are 75 MB. */
+#define HD_MAX_BODIES 256             /* bodies */
+#define HD_MAX_JOINTS 512             /* joints */
+#define HD_MAX_LINES 1000             /* mooring.lines */
+#define HD_MAX_DRAG 1000              /* bodies[].hydro.drag elements of one body */
+#define HD_MAX_SHAPES 1000            /* render.shapes */
 #define HD_MAX_WAVE_COMPONENTS 100000 /* waves.components */
 #define HD_MAX_SEGMENTS 10000         /* mooring.lines[].segments of a lumped line */
 

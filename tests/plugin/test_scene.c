@@ -14,6 +14,7 @@
 #include <cmocka.h>
 
 #include "hydrode/hd_error.h"
+#include "hydrode/hd_limits.h"
 #include "hydrode/hd_model.h"
 #include "plugin/scene_yaml.h"
 
@@ -466,6 +467,20 @@ static void test_mooring_length_warning(void **state) {
   hd_model_free(m);
 }
 
+/* Every scene list that sizes the sim's memory has a documented ceiling (hd_limits.h). */
+static void test_count_limits(void **state) {
+  (void)state;
+  static char text[65536];
+  size_t at = (size_t)snprintf(text, sizeof text, "simulation: {dt: 1, duration: 1}\nbodies:\n");
+  for (int i = 0; i < HD_MAX_BODIES + 1; i++)
+    at += (size_t)snprintf(text + at, sizeof text - at, "  - {name: b%d, mass: 1, inertia: [1, 1, 1]}\n", i);
+  char err[512] = "";
+  hd_model *m = parse(text, NULL, 0, err, sizeof err);
+  assert_null(m);
+  printf("%s\n", err);
+  assert_non_null(strstr(err, "3:3: bodies: 257 bodies, more than the 256 hydrode takes"));
+}
+
 static void test_inline_accepts(void **state) {
   (void)state;
   char err[512] = "";
@@ -584,6 +599,7 @@ int main(void) {
       cmocka_unit_test(test_two_body_values),
       cmocka_unit_test(test_bad_scenes),
       cmocka_unit_test(test_mooring_length_warning),
+      cmocka_unit_test(test_count_limits),
       cmocka_unit_test(test_override_values),
       cmocka_unit_test(test_override_errors),
       cmocka_unit_test(test_yaml_tree),
