@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include <hydrode/hd_error.h>
+#include <hydrode/hydrode.h>
 
 #include "control/baseline.h"
 #include "control/discon.h"
@@ -682,6 +683,50 @@ static void test_rosco(void **st) {
   assert_int_equal(system(cmd), 0); /* nothing in the working folder */
 }
 
+/* The same through a scene and hd_sim_reset: ROSCO (Ext_Interface 1 by default) runs the
+ * fixed NREL 5-MW, the sim is reset, and the second run equals the first sample for sample
+ * (before: the reset's second start failed, "already been loaded"). */
+static void test_rosco_sim_reset(void **st) {
+  (void)st;
+  const char *ref = rosco_dir();
+  if (!ref) return;
+  char base[600], cmd[2400], here[4096], lib[800], perf[800], in[800], set[2200];
+  snprintf(base, sizeof base, "%s/test_discon_rosco_reset", HD_BUILD_DIR);
+  snprintf(cmd, sizeof cmd, "rm -rf '%s' && mkdir -p '%s'", base, base);
+  assert_int_equal(system(cmd), 0);
+  snprintf(lib, sizeof lib, "%s/libdiscon.so", ref);
+  snprintf(perf, sizeof perf, "%s/Cp_Ct_Cq.NREL5MW.txt", ref);
+  snprintf(in, sizeof in, "%s/DISCON.IN", base);
+  snprintf(cmd, sizeof cmd, "sed -e 's|\"Cp_Ct_Cq.NREL5MW.txt\"|\"%s\"|' '%s/DISCON.IN' > '%s'", perf, ref, in);
+  assert_int_equal(system(cmd), 0);
+  snprintf(set, sizeof set, "turbine.controller={type: discon, library: '%s', input_file: '%s'}", lib, in);
+  const char *sets[] = {set};
+  char err[2048] = "";
+  assert_non_null(getcwd(here, sizeof here));
+  assert_int_equal(chdir(base), 0); /* ROSCO's log (LoggingLevel 1) lands here */
+  hd_model *m = hd_model_load(HD_SOURCE_DIR "/tests/scenes/nrel5mw_fixed.yaml", sets, 1, err, sizeof err);
+  if (!m) fail_msg("%s", err);
+  hd_sim *s = hd_sim_create(m, err, sizeof err);
+  if (!s) fail_msg("%s", err);
+  int ch = hd_sim_channel_index(s, "GenTq");
+  double first[200];
+  for (int run = 0; run < 2; run++) {
+    for (int i = 0; i < 200; i++) {
+      int rc = hd_sim_step(s);
+      if (rc) fail_msg("run %d step %d: %s", run, i, hd_sim_last_error(s));
+      double v = hd_sim_channel_value(s, ch);
+      if (run == 0) first[i] = v;
+      else if (v != first[i]) fail_msg("after the reset, step %d: GenTq %.17g, first run %.17g", i, v, first[i]);
+    }
+    printf("ROSCO through a scene, run %d: GenTq %.1f N m after 200 steps\n", run, first[199]);
+    if (run == 0) assert_int_equal(hd_sim_reset(s), 0);
+  }
+  assert_true(first[199] > 1000);
+  hd_sim_destroy(s);
+  hd_model_free(m);
+  assert_int_equal(chdir(here), 0);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_closed_loop_matches_callback),
@@ -697,6 +742,7 @@ int main(void) {
       cmocka_unit_test(test_null_arguments),
       cmocka_unit_test(test_swap_array_guard_page),
       cmocka_unit_test(test_rosco),
+      cmocka_unit_test(test_rosco_sim_reset),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
