@@ -150,12 +150,13 @@ static void test_clusters_trees(void **state) {
   hd_model_free(m);
 }
 
-/* Full tensors with products of inertia, and unequal masses off-axis. */
+/* Full tensors with products of inertia, and unequal masses off-axis (P's
+ * Ixx was 10: principal moments 9.75, 19.19, 31.06, which no body has). */
 static void test_composite_inertia_off_diagonal(void **state) {
   hd_model *m = tu_model(
       "simulation: {dt: 0.01, duration: 1}\n"
       "bodies:\n"
-      "  - {name: P, mass: 1000, center_of_mass: [0, 0, 0], inertia: [10, 20, 30, 1, 2, 3]}\n"
+      "  - {name: P, mass: 1000, center_of_mass: [0, 0, 0], inertia: [20, 20, 30, 1, 2, 3]}\n"
       "  - {name: Q, mass: 3000, center_of_mass: [4, 0, 8], inertia: [40, 50, 60, -4, 5, -6]}\n"
       "joints:\n"
       "  - {type: fixed, body1: Q, body2: P}\n");
@@ -164,7 +165,7 @@ static void test_composite_inertia_off_diagonal(void **state) {
   assert_int_equal(cl.ncluster, 1);
   const hd_cluster *c = &cl.cluster[0];
   /* CM = (3000 * (4, 0, 8)) / 4000 = (3, 0, 6); r_P = (-3, 0, -6), r_Q = (1, 0, 2).
-   * Ixx = 10 + 40 + 1000*36 + 3000*4 = 48050
+   * Ixx = 20 + 40 + 1000*36 + 3000*4 = 48060
    * Iyy = 20 + 50 + 1000*45 + 3000*5 = 60070
    * Izz = 30 + 60 + 1000*9 + 3000*1  = 12090
    * Ixy = 1 - 4 = -3, Iyz = 3 - 6 = -3
@@ -172,7 +173,7 @@ static void test_composite_inertia_off_diagonal(void **state) {
   assert_near(c->mass, 4000, 0);
   double com[3] = {3, 0, 6};
   assert_vec_near(c->com, com, 3, 1e-12);
-  double I[9] = {48050, -3, -23993, -3, 60070, -3, -23993, -3, 12090};
+  double I[9] = {48060, -3, -23993, -3, 60070, -3, -23993, -3, 12090};
   assert_vec_near(c->inertia, I, 9, 1e-9);
   hd_clusters_free(&cl);
   hd_model_free(m);
@@ -262,7 +263,7 @@ static void test_cluster_member_state(void **state) {
   hd_model *m = tu_model(
       "simulation: {dt: 0.01, duration: 1}\n"
       "bodies:\n"
-      "  - {name: P, mass: 1000, center_of_mass: [0, 0, 0], inertia: [10, 20, 30, 1, 2, 3]}\n"
+      "  - {name: P, mass: 1000, center_of_mass: [0, 0, 0], inertia: [20, 20, 30, 1, 2, 3]}\n"
       "  - {name: Q, mass: 3000, center_of_mass: [4, 0, 8], inertia: [40, 50, 60, -4, 5, -6]}\n"
       "joints:\n"
       "  - {type: fixed, body1: P, body2: Q}\n");

@@ -107,7 +107,7 @@ static void test_single_body(void **state) {
 }
 
 static void test_single_body_needs_welding(void **state) {
-  scene("multibody", "none", 1, 0); /* writes scene.yaml, loads fine */
+  hd_model_free(scene("multibody", "none", 1, 0)); /* writes scene.yaml, loads fine */
   char path[512], err[512];
   snprintf(path, sizeof path, "%s/scene.yaml", dir);
   const char *ov[] = {"simulation.formulation=single-body"};
