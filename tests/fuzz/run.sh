@@ -6,6 +6,10 @@
 # usage: tests/fuzz/run.sh SECONDS [TARGET...]      (targets without fuzz_)
 #        HD_FUZZ_RUNS=1000000 tests/fuzz/run.sh 5400  (each target stops at N executions,
 #                                                       SECONDS is then a cap)
+# libFuzzer's -timeout is wall-clock time: on a machine loaded by others, a niced
+# fuzzer is starved and reports slow inputs that take a fraction of a second of
+# CPU. HD_FUZZ_TIMEOUT raises it for such runs; replay.sh then measures each
+# corpus input's CPU time against the 1 s bound.
 # Builds build-fuzz (clang, -DHD_FUZZ=ON) and the seeds (tests/fuzz/seeds.sh);
 # the growing corpus stays in build-fuzz/corpus, findings in
 # build-fuzz/artifacts. Prints executions, rate and peak memory per target;
@@ -37,9 +41,10 @@ for t in "${targets[@]}"; do
   mkdir -p "$bf/corpus/$t"
   log="$bf/artifacts/$t.log"
   set +e
+  t0=$(date +%s)
   runs=()
   [ -n "${HD_FUZZ_RUNS:-}" ] && runs=(-runs="$HD_FUZZ_RUNS")
-  nice -n 15 "$bf/fuzz/fuzz_$t" -max_total_time="$secs" "${runs[@]}" -timeout=1 -rss_limit_mb=500 -malloc_limit_mb=500 \
+  nice -n 15 "$bf/fuzz/fuzz_$t" -max_total_time="$secs" "${runs[@]}" -timeout="${HD_FUZZ_TIMEOUT:-1}" -rss_limit_mb=500 -malloc_limit_mb=500 \
     -print_final_stats=1 -artifact_prefix="$bf/artifacts/$t-" "$bf/corpus/$t" "$bf/seeds/$t" > "$log" 2>&1
   rc=$?
   wall=$(( $(date +%s) - t0 ))

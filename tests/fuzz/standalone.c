@@ -9,8 +9,20 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+/* FZ_TIME=1: the CPU time of every input is measured and the slowest reported
+ * (tests/fuzz/replay.sh checks the 1 s bound with it). */
+static double cpu_max;
+static char cpu_max_file[4096];
+
+static double cpu_now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
 
 static int run_file(const char *path) {
   FILE *f = fopen(path, "rb");
@@ -35,7 +47,13 @@ static int run_file(const char *path) {
     n += got;
   } while (got > 0);
   fclose(f);
+  double t0 = cpu_now();
   LLVMFuzzerTestOneInput(buf, n);
+  double dt = cpu_now() - t0;
+  if (dt > cpu_max) {
+    cpu_max = dt;
+    snprintf(cpu_max_file, sizeof cpu_max_file, "%s", path);
+  }
   free(buf);
   return 0;
 }
@@ -98,5 +116,6 @@ int main(int argc, char **argv) {
     }
   }
   printf("%s: %ld inputs run\n", argv[0], count);
+  if (getenv("FZ_TIME")) printf("slowest input: %.3f s of CPU (%s)\n", cpu_max, cpu_max_file);
   return rc;
 }
