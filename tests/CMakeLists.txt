@@ -93,12 +93,6 @@ hd_add_test(test_discon control/test_discon.c verify)
 target_compile_definitions(test_discon PRIVATE DISCON_SIMPLE="$<TARGET_FILE:discon_simple>"
   DISCON_BASELINE="$<TARGET_FILE:discon_baseline>" DISCON_READER="$<TARGET_FILE:discon_reader>")
 add_dependencies(test_discon discon_simple discon_baseline discon_reader)
-if(HD_SANITIZE)
-  # ROSCO (Fortran, no frame pointers) allocates inside its calls; the slow unwinder
-  # lets .ci/lsan.supp's hd_discon_step entry see through it.
-  set_tests_properties(test_discon PROPERTIES ENVIRONMENT
-    "ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=1:fast_unwind_on_malloc=0")
-endif()
 hd_add_test(test_operating turbine/test_operating.c verify)
 target_compile_definitions(test_operating PRIVATE DISCON_BASELINE="$<TARGET_FILE:discon_baseline>")
 add_dependencies(test_operating discon_baseline)

@@ -630,19 +630,52 @@ static int file_size(const char *dir, const char *name) {
   return stat(p, &sb) == 0 ? (int)sb.st_size : -1;
 }
 
+/* ROSCO keeps memory it never frees (its Fortran state arrays), which LeakSanitizer
+ * would report once hydrode unloads the library's copy. The ROSCO tests therefore run in a
+ * child process that ends with _exit (no leak check; every other sanitizer check stays on),
+ * with checks that end the child (CHECK, FAIL); the DISCON API's own memory is checked by
+ * the tests above, with discon_simple. */
+#define CHECK(c)                                                                                                  \
+  do {                                                                                                            \
+    if (!(c)) {                                                                                                   \
+      fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #c);                                    \
+      _exit(1);                                                                                                   \
+    }                                                                                                             \
+  } while (0)
+#define FAIL(...)                                                                                                 \
+  do {                                                                                                            \
+    fprintf(stderr, __VA_ARGS__);                                                                                 \
+    fprintf(stderr, "\n");                                                                                       \
+    _exit(1);                                                                                                     \
+  } while (0)
+
+static void in_child(void (*body)(void)) {
+  if (!rosco_dir()) return; /* skipped (or aborted under CI) */
+  fflush(stdout);
+  pid_t pid = fork();
+  assert_true(pid >= 0);
+  if (pid == 0) {
+    body();
+    fflush(stdout);
+    _exit(0);
+  }
+  int st = 0;
+  assert_int_equal(waitpid(pid, &st, 0), pid);
+  assert_true(WIFEXITED(st));
+  assert_int_equal(WEXITSTATUS(st), 0);
+}
+
 /* Issue 21: unmodified ROSCO with its shipped NREL-5MW DISCON.IN at LoggingLevel 3, run from
  * a folder other than the outputs': its logs go beside the outputs (the root name
  * <out>/case.SrvD), nothing lands in the working folder (hydrode passed the bare "hydrode",
  * so ROSCO wrote a file named so, and exited the process at LoggingLevel 2-3), and it survives
  * a reset (ROSCO refused its second first call: "already been loaded"). */
-static void test_rosco(void **st) {
-  (void)st;
+static void rosco_logs_and_reset(void) {
   const char *ref = rosco_dir();
-  if (!ref) return;
   char base[600], out[700], cwd[700], in[800], lib[800], perf[800], cmd[2400], here[4096];
   snprintf(base, sizeof base, "%s/test_discon_rosco", HD_BUILD_DIR);
   snprintf(cmd, sizeof cmd, "rm -rf '%s' && mkdir -p '%s/out' '%s/cwd'", base, base, base);
-  assert_int_equal(system(cmd), 0);
+  CHECK((system(cmd)) == (0));
   snprintf(out, sizeof out, "%s/out", base);
   snprintf(cwd, sizeof cwd, "%s/cwd", base);
   snprintf(lib, sizeof lib, "%s/libdiscon.so", ref);
@@ -652,9 +685,9 @@ static void test_rosco(void **st) {
   snprintf(cmd, sizeof cmd,
            "sed -e 's|^1 \\( *! LoggingLevel\\)|3 \\1|' -e 's|\"Cp_Ct_Cq.NREL5MW.txt\"|\"%s\"|' '%s/DISCON.IN' > '%s'",
            perf, ref, in);
-  assert_int_equal(system(cmd), 0);
-  assert_non_null(getcwd(here, sizeof here));
-  assert_int_equal(chdir(cwd), 0);
+  CHECK((system(cmd)) == (0));
+  CHECK((getcwd(here, sizeof here)) != NULL);
+  CHECK((chdir(cwd)) == (0));
   char root[800], err[2048] = "";
   snprintf(root, sizeof root, "%s/case.SrvD", out);
   hd_discon_def def = hd_discon_default();
@@ -662,69 +695,77 @@ static void test_rosco(void **st) {
   def.infile = in;
   def.root_name = root;
   hd_discon *d = hd_discon_create(&def, err, sizeof err);
-  if (!d) fail_msg("%s", err);
+  if (!d) FAIL("%s", err);
   const double ramp[4] = {11.0, 14.0, 2.0, 4.0};
   double w[320], trq[320], pitch[320];
   for (int run = 0; run < 2; run++) {
     int rc = r1_run(hd_discon_step, d, 320, 0.0125, 1.2, 0.0, ramp, w, trq, pitch, err, sizeof err);
-    if (rc) fail_msg("run %d: %s", run, err);
+    if (rc) FAIL("run %d: %s", run, err);
     printf("ROSCO run %d: rotor %.4f rad/s, torque %.1f N m, pitch %.4f rad\n", run, w[319], trq[319], pitch[319]);
-    assert_true(trq[319] > 1e4 && isfinite(pitch[319]));
-    if (run == 0) assert_int_equal(hd_discon_reset(d, err, sizeof err), 0);
+    CHECK(trq[319] > 1e4 && isfinite(pitch[319]));
+    if (run == 0) CHECK(hd_discon_reset(d, err, sizeof err) == 0);
   }
   hd_discon_destroy(d);
-  assert_int_equal(chdir(here), 0);
+  CHECK((chdir(here)) == (0));
   const char *logs[3] = {"case.RO.dbg", "case.RO.dbg2", "case.RO.dbg3"};
   for (int k = 0; k < 3; k++) {
     printf("%s: %d bytes\n", logs[k], file_size(out, logs[k]));
-    assert_true(file_size(out, logs[k]) > 1000);
+    CHECK(file_size(out, logs[k]) > 1000);
   }
   snprintf(cmd, sizeof cmd, "test -z \"$(ls -A '%s')\"", cwd);
-  assert_int_equal(system(cmd), 0); /* nothing in the working folder */
+  CHECK((system(cmd)) == (0)); /* nothing in the working folder */
 }
 
 /* The same through a scene and hd_sim_reset: ROSCO (Ext_Interface 1 by default) runs the
  * fixed NREL 5-MW, the sim is reset, and the second run equals the first sample for sample
  * (before: the reset's second start failed, "already been loaded"). */
-static void test_rosco_sim_reset(void **st) {
-  (void)st;
+static void rosco_sim_reset(void) {
   const char *ref = rosco_dir();
-  if (!ref) return;
   char base[600], cmd[2400], here[4096], lib[800], perf[800], in[800], set[2200];
   snprintf(base, sizeof base, "%s/test_discon_rosco_reset", HD_BUILD_DIR);
   snprintf(cmd, sizeof cmd, "rm -rf '%s' && mkdir -p '%s'", base, base);
-  assert_int_equal(system(cmd), 0);
+  CHECK((system(cmd)) == (0));
   snprintf(lib, sizeof lib, "%s/libdiscon.so", ref);
   snprintf(perf, sizeof perf, "%s/Cp_Ct_Cq.NREL5MW.txt", ref);
   snprintf(in, sizeof in, "%s/DISCON.IN", base);
   snprintf(cmd, sizeof cmd, "sed -e 's|\"Cp_Ct_Cq.NREL5MW.txt\"|\"%s\"|' '%s/DISCON.IN' > '%s'", perf, ref, in);
-  assert_int_equal(system(cmd), 0);
+  CHECK((system(cmd)) == (0));
   snprintf(set, sizeof set, "turbine.controller={type: discon, library: '%s', input_file: '%s'}", lib, in);
   const char *sets[] = {set};
   char err[2048] = "";
-  assert_non_null(getcwd(here, sizeof here));
-  assert_int_equal(chdir(base), 0); /* ROSCO's log (LoggingLevel 1) lands here */
+  CHECK((getcwd(here, sizeof here)) != NULL);
+  CHECK((chdir(base)) == (0)); /* ROSCO's log (LoggingLevel 1) lands here */
   hd_model *m = hd_model_load(HD_SOURCE_DIR "/tests/scenes/nrel5mw_fixed.yaml", sets, 1, err, sizeof err);
-  if (!m) fail_msg("%s", err);
+  if (!m) FAIL("%s", err);
   hd_sim *s = hd_sim_create(m, err, sizeof err);
-  if (!s) fail_msg("%s", err);
+  if (!s) FAIL("%s", err);
   int ch = hd_sim_channel_index(s, "GenTq");
   double first[200];
   for (int run = 0; run < 2; run++) {
     for (int i = 0; i < 200; i++) {
       int rc = hd_sim_step(s);
-      if (rc) fail_msg("run %d step %d: %s", run, i, hd_sim_last_error(s));
+      if (rc) FAIL("run %d step %d: %s", run, i, hd_sim_last_error(s));
       double v = hd_sim_channel_value(s, ch);
       if (run == 0) first[i] = v;
-      else if (v != first[i]) fail_msg("after the reset, step %d: GenTq %.17g, first run %.17g", i, v, first[i]);
+      else if (v != first[i]) FAIL("after the reset, step %d: GenTq %.17g, first run %.17g", i, v, first[i]);
     }
     printf("ROSCO through a scene, run %d: GenTq %.1f N m after 200 steps\n", run, first[199]);
-    if (run == 0) assert_int_equal(hd_sim_reset(s), 0);
+    if (run == 0) CHECK((hd_sim_reset(s)) == (0));
   }
-  assert_true(first[199] > 1000);
+  CHECK(first[199] > 1000);
   hd_sim_destroy(s);
   hd_model_free(m);
-  assert_int_equal(chdir(here), 0);
+  CHECK((chdir(here)) == (0));
+}
+
+static void test_rosco(void **st) {
+  (void)st;
+  in_child(rosco_logs_and_reset);
+}
+
+static void test_rosco_sim_reset(void **st) {
+  (void)st;
+  in_child(rosco_sim_reset);
 }
 
 int main(void) {
