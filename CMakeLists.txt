@@ -29,8 +29,10 @@ if(HD_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 if(HD_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
-  add_link_options(-fsanitize=address,undefined)
+  # float-cast-overflow (a NaN or huge double cast to int) is not in GCC's "undefined"
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 # ---- the library ---------------------------------------------------------
