@@ -411,7 +411,11 @@ static hd_hydro_db *read_open(const rd *r) {
   if (read_arr(r, "/simulation_parameters/w", &w) || !all_finite(r, "/simulation_parameters/w", &w))
     goto done;
   const hsize_t wn = w.n;
-  if (w.n == 0 || !shape_ok(r, "/simulation_parameters/w", &w, &wn, 1))
+  if (w.n == 0) {
+    hd_db_error(r->err, r->errlen, "%s: /simulation_parameters/w: no frequencies", r->path);
+    goto done;
+  }
+  if (!shape_ok(r, "/simulation_parameters/w", &w, &wn, 1))
     goto done;
   const int nf = (int)w.n;
   int asc = 1, desc = nf > 1;
@@ -465,7 +469,11 @@ static hd_hydro_db *read_open(const rd *r) {
     if (read_arr(r, hn, &hd) || !all_finite(r, hn, &hd))
       goto done;
     const hsize_t hn1 = hd.n;
-    if (hd.n == 0 || !shape_ok(r, hn, &hd, &hn1, 1))
+    if (hd.n == 0) {
+      hd_db_error(r->err, r->errlen, "%s: %s: no headings", r->path, hn);
+      goto done;
+    }
+    if (!shape_ok(r, hn, &hd, &hn1, 1))
       goto done;
     nh = (int)hd.n;
     char units[32];

@@ -476,7 +476,7 @@ static void test_errors(void **state) {
 }
 
 /* hd_hydro_db_load: by extension, rescaled to the asked rho and g. */
-/* Found while writing tests/fuzz/fuzz_bemio_h5: a dataset may declare any
+/* Found while writing tests/fuzz/fuzz_bemio_h5 (and, the empty list, by it): a dataset may declare any
  * shape and store nothing (unwritten chunks read as fill values), and the
  * reader allocated and filled whatever was declared. A declared size beyond
  * what the file stores, or beyond HD_MAX_ALLOC_BYTES, is now refused before
@@ -513,6 +513,17 @@ static void test_declared_not_stored(void **state) {
     assert_non_null(strstr(err, which ? "/simulation_parameters/w: 67108864 values (512.0 MB), more than the 256 MB limit"
                                       : "/simulation_parameters/w: declares 16777216 values but the file stores 0 bytes"));
   }
+  /* found by fuzzing: an empty frequency list failed the read without a message */
+  hsize_t zero = 0;
+  hid_t sp0 = H5Screate_simple(1, &zero, NULL);
+  H5Ldelete(g, "w", H5P_DEFAULT);
+  d = H5Dcreate2(g, "w", H5T_NATIVE_DOUBLE, sp0, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Dclose(d);
+  H5Sclose(sp0);
+  H5Fflush(f, H5F_SCOPE_GLOBAL);
+  char err[512] = "";
+  assert_null(hd_bemio_read(path, err, sizeof err));
+  assert_non_null(strstr(err, "/simulation_parameters/w: no frequencies"));
   H5Sclose(one);
   H5Gclose(g);
   H5Fclose(f);
