@@ -40,9 +40,19 @@ static const char *const WORDS[] = {"Surge", "Sway", "Heave", "Roll", "Pitch", "
 #define NWORDS (sizeof WORDS / sizeof WORDS[0])
 #define MAX_VALUES 4096
 
+/* A file whose close fails (libnetcdf could not flush some odd NetCDF-4 variable) would
+ * stay open inside the library, and the next input could not make its file: abort it. */
+static void close_file(int nc) {
+  if (nc_close(nc) != NC_NOERR) nc_abort(nc);
+}
+
 static void build(const char *file, fz_stream *s) {
   int classic = fz_u8(s) % 16 != 0, nc, old;
-  if (nc_create(file, NC_CLOBBER | (classic ? 0 : NC_NETCDF4), &nc) != NC_NOERR) abort();
+  int st = nc_create(file, NC_CLOBBER | (classic ? 0 : NC_NETCDF4), &nc);
+  if (st != NC_NOERR) {
+    fprintf(stderr, "fuzz: nc_create: %s\n", nc_strerror(st));
+    abort();
+  }
   nc_set_fill(nc, NC_NOFILL, &old); /* declared, unwritten values take no time (and, classic, no space) */
   int dim[NDIMS];
   size_t len[NDIMS];
@@ -71,7 +81,7 @@ static void build(const char *file, fz_stream *s) {
     nvar++;
   }
   if (nc_enddef(nc) != NC_NOERR) {
-    nc_close(nc);
+    close_file(nc);
     return;
   }
   /* The values, variable by variable. */
@@ -111,7 +121,7 @@ static void build(const char *file, fz_stream *s) {
   free(v);
   free(str);
   free(txt);
-  nc_close(nc);
+  close_file(nc);
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
