@@ -1,5 +1,10 @@
 cmake_minimum_required(VERSION 3.18)
-project(hydrode VERSION 0.1.0 LANGUAGES C)
+# The version has one home, include/hydrode/hd_version.h (hd_version() and
+# HD_VERSION_STRING); the project's is read from there.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/include/hydrode/hd_version.h HD_VERSION_LINE
+     REGEX "^#define HD_VERSION_STRING \"[0-9]+\\.[0-9]+\\.[0-9]+\"")
+string(REGEX MATCH "[0-9]+\\.[0-9]+\\.[0-9]+" HD_VERSION "${HD_VERSION_LINE}")
+project(hydrode VERSION ${HD_VERSION} LANGUAGES C)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -9,10 +14,12 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-format-truncation)
 
+include(GNUInstallDirs)
 include(cmake/HydrodeDeps.cmake)
 
 # ---- the library ---------------------------------------------------------
 set(HD_SOURCES
+  plugin/version.c
   plugin/error.c
   plugin/sim.c
   plugin/sim_state.c
@@ -119,9 +126,14 @@ add_library(hydrode SHARED $<TARGET_OBJECTS:hydrode_objs>)
 add_library(hydrode_static STATIC $<TARGET_OBJECTS:hydrode_objs>)
 foreach(t hydrode hydrode_static)
   set_target_properties(${t} PROPERTIES OUTPUT_NAME hydrode)
-  target_include_directories(${t} PUBLIC ${CMAKE_SOURCE_DIR}/include)
-  target_link_libraries(${t} PUBLIC hd::deps)
+  target_include_directories(${t} PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+                                         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 endforeach()
+# The public headers include no dependency's header, so the shared library
+# keeps its dependencies to itself; the static one (the CLI, tests and benches
+# link it) passes them on.
+target_link_libraries(hydrode PRIVATE hd::deps)
+target_link_libraries(hydrode_static PUBLIC hd::deps)
 set_target_properties(hydrode PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # ---- the command-line tool -----------------------------------------------
@@ -179,6 +191,36 @@ else()
   message(STATUS "hydrode: MPI not found: sweeps run on this machine or as batch arrays, not under mpirun "
                  "(apt-get install libopenmpi-dev openmpi-bin)")
 endif()
+
+# ---- install: library, headers, CLI, shipped scenes, pkg-config, CMake package ----
+# `cmake --install build --prefix PREFIX` gives PREFIX/lib/libhydrode.so, the
+# headers in PREFIX/include/hydrode, PREFIX/bin/hydrode, the shipped scenes
+# in PREFIX/share/hydrode/scenes, PREFIX/lib/pkgconfig/hydrode.pc and the
+# CMake package (find_package(hydrode) -> hydrode::hydrode) in
+# PREFIX/lib/cmake/hydrode. Only the shared library is installed: the static
+# one is the build's own (it carries the internal symbols the tests use).
+install(TARGETS hydrode EXPORT hydrodeTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS hydrode_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/hydrode DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hydrode/scenes)
+# The .pc file finds its prefix from where it lies (pkg-config's ${pcfiledir}),
+# so it is right for any --prefix given at install time.
+file(RELATIVE_PATH HD_PC_TO_PREFIX /p/${CMAKE_INSTALL_LIBDIR}/pkgconfig /p)
+string(REGEX REPLACE "/$" "" HD_PC_TO_PREFIX "${HD_PC_TO_PREFIX}")
+configure_file(cmake/hydrode.pc.in ${CMAKE_BINARY_DIR}/hydrode.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/hydrode.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+include(CMakePackageConfigHelpers)
+set(HD_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hydrode)
+install(EXPORT hydrodeTargets NAMESPACE hydrode:: DESTINATION ${HD_CMAKE_DIR})
+configure_package_config_file(cmake/hydrodeConfig.cmake.in ${CMAKE_BINARY_DIR}/hydrodeConfig.cmake
+  INSTALL_DESTINATION ${HD_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/hydrodeConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/hydrodeConfig.cmake ${CMAKE_BINARY_DIR}/hydrodeConfigVersion.cmake
+  DESTINATION ${HD_CMAKE_DIR})
 
 # ---- tests ---------------------------------------------------------------
 include(CTest)

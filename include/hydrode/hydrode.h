@@ -2,6 +2,7 @@
 #ifndef HYDRODE_HYDRODE_H
 #define HYDRODE_HYDRODE_H
 
+#include "hd_version.h"
 #include "hd_error.h"
 #include "hd_model.h"
 #include "hd_force.h"
@@ -9,7 +10,5 @@
 #include "hd_output.h"
 #include "hd_wind.h"
 #include "hd_render.h"
-
-#define HD_VERSION_STRING "0.1.0"
 
 #endif
