@@ -108,7 +108,7 @@ class ModelDef(ctypes.Structure):
 
 
 TURBINE_CTRL_FN = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.POINTER(TurbineMeas), ctypes.POINTER(TurbineCmd),
-                                   ctypes.c_void_p, ctypes.c_char_p, ctypes.c_size_t)
+                                   ctypes.c_void_p, ctypes.c_void_p, ctypes.c_size_t)
 
 _P, _I, _D, _S, _Z, _L = ctypes.c_void_p, ctypes.c_int, ctypes.c_double, ctypes.c_char_p, ctypes.c_size_t, ctypes.c_long
 

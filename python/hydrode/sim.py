@@ -223,7 +223,8 @@ class Sim:
         msg = _text(_L.hd_sim_last_error(self._p)) if self._p else ""
         if not msg:
             msg = (what + ": " if what else "") + _text(_L.hd_error_string(rc))
-        raise from_code(rc, msg)
+        cause = self._ctrl[1].pop("exc", None) if self._ctrl else None
+        raise from_code(rc, msg) from cause
 
     # ---- stepping ----
     def step(self, n=1):

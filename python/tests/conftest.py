@@ -7,6 +7,7 @@ HYDRODE_CLI) as the independent answer. Third-party reference data is read in pl
 fail when it is absent while the variable CI is set.
 """
 import os
+import re
 import subprocess
 import sys
 
@@ -64,9 +65,9 @@ def cli_channels(scene, *extra):
     r = cli("channels", scene, *extra)
     rows = []
     for line in r.stdout.splitlines()[1:]:
-        f = line.split()
-        if len(f) >= 3 and f[0].isdigit():
-            rows.append((f[1], f[2][1:-1]))
+        m = re.match(r"^\s*(\d+)\s+(\S+)\s+\(([^)]*)\)", line)
+        if m:
+            rows.append((m.group(2), m.group(3)))
     return rows
 
 
