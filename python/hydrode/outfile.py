@@ -19,7 +19,7 @@ of its file format IDs, little-endian stream records:
 
 A scaled value is ``(packed - offset) / scale`` with the per-channel float32 scale and offset
 of the header; the names and units are fixed-width ASCII (10 characters, or the given length
-for ID 4), units in parentheses.
+for ID 4), units in parentheses (MAP++'s in square brackets): both are removed.
 """
 import collections.abc
 import os
@@ -121,6 +121,13 @@ def _looks_binary(path):
     return fid in (1, 2, 3, 4)
 
 
+def _unbracket(u):
+    """A unit as written, "(m/s)" (or "[N]", as MAP++ writes its own), without the brackets."""
+    if len(u) >= 2 and (u[0], u[-1]) in (("(", ")"), ("[", "]")):
+        return u[1:-1]
+    return u
+
+
 def _split(line):
     return line.rstrip("\r\n").split("\t") if "\t" in line else line.split()
 
@@ -145,8 +152,8 @@ def _read_text(path):
     units = [""] * len(names)
     if first < len(lines):
         u = [x.strip() for x in _split(lines[first])]
-        if u and u[0].startswith("("):
-            units = [x[1:-1] if x.startswith("(") and x.endswith(")") else x for x in u[:len(names)]]
+        if u and u[0].startswith(("(", "[")):
+            units = [_unbracket(x) for x in u[:len(names)]]
             units += [""] * (len(names) - len(units))
             first += 1
     desc = ""
@@ -218,14 +225,12 @@ def _read_outb(path):
         scl = take("f", nchan).astype(float)
         off = take("f", nchan).astype(float)
     ndesc = int(take("i")[0])
-    desc = bytes(take("B", ndesc)).decode("ascii", "replace").strip()
+    desc = bytes(take("B", ndesc)).decode("latin-1").strip()
     raw_names = bytes(take("B", lenname * (nchan + 1)))
     raw_units = bytes(take("B", lenname * (nchan + 1)))
-    names = [raw_names[i * lenname:(i + 1) * lenname].decode("ascii", "replace").strip() for i in range(nchan + 1)]
-    units = []
-    for i in range(nchan + 1):
-        u = raw_units[i * lenname:(i + 1) * lenname].decode("ascii", "replace").strip()
-        units.append(u[1:-1] if u.startswith("(") and u.endswith(")") else u)
+    names = [raw_names[i * lenname:(i + 1) * lenname].decode("latin-1").strip() for i in range(nchan + 1)]
+    units = [_unbracket(raw_units[i * lenname:(i + 1) * lenname].decode("latin-1").strip())
+             for i in range(nchan + 1)]
     if fid == FILE_FMT_WITH_TIME:
         packed_t = take("i", nt).astype(float)
         time = (packed_t - toff) / tscl
