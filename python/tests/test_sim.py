@@ -9,7 +9,7 @@ import pytest
 import yaml
 
 import hydrode
-from conftest import NO_VIDEO, SCENES, TEST_SCENES, cli, cli_channels, sets
+from conftest import NO_VIDEO, SCENES, TEST_SCENES, cli, cli_channels
 
 OPERATING = os.path.join(SCENES, "iti_barge_operating.yaml")
 MOORED_PITCH = os.path.join(SCENES, "iti_barge_moored_pitch_decay.yaml")
