@@ -115,6 +115,10 @@ set(HD_SOURCES
 )
 
 add_library(hydrode_objs OBJECT ${HD_SOURCES})
+# Only the public API (HD_API, include/hydrode/hd_export.h) is exported from
+# libhydrode.so; the same objects make the static library, whose internal
+# symbols the CLI, the tests and the benches still link against.
+set_target_properties(hydrode_objs PROPERTIES C_VISIBILITY_PRESET hidden)
 # The sea surface's sum over wave components is the renderer's hot loop:
 # -ffast-math lets GCC call glibc's vector sinf/cosf (libmvec) there. The file holds only
 # that display arithmetic: no NaN tests, nothing the physics uses.

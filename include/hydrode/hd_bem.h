@@ -16,6 +16,8 @@
 #ifndef HYDRODE_HD_BEM_H
 #define HYDRODE_HD_BEM_H
 
+#include "hd_export.h"
+
 #include <hydrode/hd_mesh.h>
 #include <stddef.h>
 
@@ -41,7 +43,7 @@ typedef struct hd_bem_def {
 } hd_bem_def;
 
 /* rho 1025, g 9.81, ref at the origin, near 4, lid 1, symmetry 1, depth 0 (infinite). */
-hd_bem_def hd_bem_default(void);
+HD_API hd_bem_def hd_bem_default(void);
 
 /* ---- the reusable solver ------------------------------------------------- */
 
@@ -56,9 +58,9 @@ typedef struct hd_bem_solver hd_bem_solver;
  * Returns 0 and *out, or HD_EINVAL with a message (NULL mesh, a panel
  * crossing the waterline, a degenerate panel, no wetted panel, bad def) or
  * HD_ENOMEM. */
-int hd_bem_solver_create(const hd_mesh *m, const hd_bem_def *def, hd_bem_solver **out, char *err,
+HD_API int hd_bem_solver_create(const hd_mesh *m, const hd_bem_def *def, hd_bem_solver **out, char *err,
                          size_t errlen);
-void hd_bem_solver_free(hd_bem_solver *s); /* accepts NULL */
+HD_API void hd_bem_solver_free(hd_bem_solver *s); /* accepts NULL */
 
 /* The solver of nbody >= 1 rigid bodies, each with its own mesh mesh[b]
  * (copied) and reference point ref[b] (m; NULL: def->ref for every body):
@@ -71,12 +73,12 @@ void hd_bem_solver_free(hd_bem_solver *s); /* accepts NULL */
  * hd_bem_solver_create(m, ...) is the
  * one-body case. Errors as hd_bem_solver_create, messages prefixed with
  * "body B: " (1-based) when nbody > 1. */
-int hd_bem_solver_create_bodies(const hd_mesh *const *mesh, int nbody, const hd_bem_def *def,
+HD_API int hd_bem_solver_create_bodies(const hd_mesh *const *mesh, int nbody, const hd_bem_def *def,
                                 const double (*ref)[3], hd_bem_solver **out, char *err,
                                 size_t errlen);
 
 /* Bodies of a solver (0 for NULL). */
-int hd_bem_solver_nbody(const hd_bem_solver *s);
+HD_API int hd_bem_solver_nbody(const hd_bem_solver *s);
 
 #define HD_BEM_SYM_X 1 /* symmetric about the plane x = 0 */
 #define HD_BEM_SYM_Y 2 /* symmetric about the plane y = 0 */
@@ -95,13 +97,13 @@ typedef struct hd_bem_info {
 /* Sizes of the solver and of one solve with nhead headings (0: radiation
  * only): what a caller running several solves at once needs for a memory
  * estimate. Returns 0 or HD_EINVAL (NULL argument, nhead < 0). */
-int hd_bem_solver_info(const hd_bem_solver *s, int nhead, hd_bem_info *out);
+HD_API int hd_bem_solver_info(const hd_bem_solver *s, int nhead, hd_bem_info *out);
 
 /* Seconds one finite frequency with nhead headings will take on this
  * machine and thread (measured: a sample of the assembly's wave-term
  * integrals and one LU of up to 400 unknowns, scaled to the solver's sizes;
  * about 0.1 s). NAN for a NULL solver. */
-double hd_bem_solver_estimate(const hd_bem_solver *s, int nhead);
+HD_API double hd_bem_solver_estimate(const hd_bem_solver *s, int nhead);
 
 /* One frequency omega (rad/s): added mass A and damping B (6x6 row-major,
  * as hd_bem_radiation), excitation X, its Froude-Krylov part X_fk and the
@@ -113,7 +115,7 @@ double hd_bem_solver_estimate(const hd_bem_solver *s, int nhead);
  * excitation needs a finite omega > 0. Returns 0, HD_EINVAL with a message
  * (bad omega, headings, a solver of several bodies), HD_ENOMEM, or
  * HD_ENUMERIC (singular system). */
-int hd_bem_solver_solve(const hd_bem_solver *s, double omega, int nhead, const double *heading,
+HD_API int hd_bem_solver_solve(const hd_bem_solver *s, double omega, int nhead, const double *heading,
                         double A[36], double B[36], double _Complex *X, double _Complex *X_fk,
                         double _Complex *X_haskind, double _Complex *phi, char *err,
                         size_t errlen);
@@ -125,7 +127,7 @@ int hd_bem_solver_solve(const hd_bem_solver *s, double omega, int nhead, const d
  * order (phi[n6 p + j]: potential of DOF j on panel p). Haskind's relation
  * for DOF (b, k) integrates n_k over body b and phi_(b,k) dphi_I/dn over every
  * body. Identical to hd_bem_solver_solve when N = 1. */
-int hd_bem_solver_solve_bodies(const hd_bem_solver *s, double omega, int nhead,
+HD_API int hd_bem_solver_solve_bodies(const hd_bem_solver *s, double omega, int nhead,
                                const double *heading, double *A, double *B, double _Complex *X,
                                double _Complex *X_fk, double _Complex *X_haskind,
                                double _Complex *phi, char *err, size_t errlen);
@@ -144,7 +146,7 @@ int hd_bem_solver_solve_bodies(const hd_bem_solver *s, double omega, int nhead,
  * restoring is rho g times the chamber's area (its own waterplane), not the
  * plate's "volume". Returns 0, HD_EINVAL with a message (no open chamber,
  * depth out of range, bad geometry) or HD_ENOMEM; the caller frees the meshes. */
-int hd_bem_owc_pistons(const hd_barge_def *d, double depth, hd_mesh **hull, hd_mesh **piston,
+HD_API int hd_bem_owc_pistons(const hd_barge_def *d, double depth, hd_mesh **hull, hd_mesh **piston,
                        int *npiston, char *err, size_t errlen);
 
 /* ---- one-call forms (each builds and frees a solver) ------------------------ */
@@ -156,7 +158,7 @@ int hd_bem_owc_pistons(const hd_barge_def *d, double depth, hd_mesh **hull, hd_m
  * Returns 0, HD_EINVAL with a message (NULL mesh, a panel crossing the
  * waterline, no wetted panel, bad def), HD_ENOMEM, or HD_ENUMERIC when the
  * linear system is singular. */
-int hd_bem_radiation(const hd_mesh *m, const hd_bem_def *def, double omega, double A[36],
+HD_API int hd_bem_radiation(const hd_mesh *m, const hd_bem_def *def, double omega, double A[36],
                      double B[36], char *err, size_t errlen);
 
 /* The radiation potentials themselves: phi[6 p + k] (m^2/s per unit velocity
@@ -164,7 +166,7 @@ int hd_bem_radiation(const hd_mesh *m, const hd_bem_def *def, double omega, doub
  * mesh panel p, 0 for panels above water and lid panels; time factor exp(-i w t), so the
  * pressure is i w rho phi. phi holds 6 x m->npanel values. Same errors as
  * hd_bem_radiation; omega 0 or INFINITY give the real limit potentials. */
-int hd_bem_radiation_potential(const hd_mesh *m, const hd_bem_def *def, double omega,
+HD_API int hd_bem_radiation_potential(const hd_mesh *m, const hd_bem_def *def, double omega,
                                double _Complex *phi, char *err, size_t errlen);
 
 /* Wave excitation per unit wave amplitude for nhead headings heading[h]
@@ -176,7 +178,7 @@ int hd_bem_radiation_potential(const hd_mesh *m, const hd_bem_def *def, double o
  * total again by Haskind's relation from the radiation potentials (a check:
  * it agrees with X up to discretisation error). Any output may be NULL.
  * Errors as hd_bem_radiation, HD_EINVAL for nhead < 1 or a bad heading. */
-int hd_bem_excitation(const hd_mesh *m, const hd_bem_def *def, double omega, int nhead,
+HD_API int hd_bem_excitation(const hd_mesh *m, const hd_bem_def *def, double omega, int nhead,
                       const double *heading, double _Complex *X, double _Complex *X_fk,
                       double _Complex *X_haskind, char *err, size_t errlen);
 
@@ -213,13 +215,13 @@ typedef struct hd_bem_table {
  * reads them back as nbody bodies), .hst only the bodies' diagonal 6x6
  * blocks. Returns 0,
  * HD_EINVAL (bad table) or HD_EIO with the file named in err. */
-int hd_bem_write_wamit(const char *root, const hd_bem_table *t, char *err, size_t errlen);
+HD_API int hd_bem_write_wamit(const char *root, const hd_bem_table *t, char *err, size_t errlen);
 
 /* Write the table as a WEC-Sim BEMIO HDF5 file (hydro/bemio_h5.h: t->nbody bodies,
  * water depth 'infinite'); A(0) is kept in the file's exact hydrode copy
  * only, as BEMIO has no slot for it; the frequency list of radiation and
  * excitation is the same. Returns 0, HD_EINVAL, HD_ENOMEM or HD_EIO. */
-int hd_bem_write_bemio(const char *path, const hd_bem_table *t, char *err, size_t errlen);
+HD_API int hd_bem_write_bemio(const char *path, const hd_bem_table *t, char *err, size_t errlen);
 
 #ifdef __cplusplus
 }

@@ -6,6 +6,8 @@
 #ifndef HYDRODE_HD_ERROR_H
 #define HYDRODE_HD_ERROR_H
 
+#include "hd_export.h"
+
 #include <stddef.h>
 
 #ifdef __cplusplus
@@ -23,7 +25,7 @@ enum {
 };
 
 /* Short description of an HD_E... code ("bad input", ...). Never NULL. */
-const char *hd_error_string(int code);
+HD_API const char *hd_error_string(int code);
 
 #ifdef __cplusplus
 }

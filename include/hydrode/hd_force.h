@@ -25,6 +25,8 @@
 #ifndef HYDRODE_HD_FORCE_H
 #define HYDRODE_HD_FORCE_H
 
+#include "hd_export.h"
+
 #include <stddef.h>
 #include "hd_model.h"
 
@@ -44,9 +46,9 @@ typedef struct hd_body_state {
 
 /* Map a point given in the undisplaced frame to its current world position.
  * Both helpers do nothing when an argument is NULL. */
-void hd_body_state_point(const hd_body_state *s, const double p0[3], double out[3]);
+HD_API void hd_body_state_point(const hd_body_state *s, const double p0[3], double out[3]);
 /* Velocity (m/s) of a body-fixed point currently at world position p. */
-void hd_body_state_point_velocity(const hd_body_state *s, const double p[3], double out[3]);
+HD_API void hd_body_state_point_velocity(const hd_body_state *s, const double p[3], double out[3]);
 
 /* One instant at which a module is evaluated: the kinematics of every body
  * and the module's own slices of the sim's state (each NULL when the module

@@ -12,6 +12,8 @@
 #ifndef HYDRODE_HD_MESH_H
 #define HYDRODE_HD_MESH_H
 
+#include "hd_export.h"
+
 #include <stddef.h>
 
 #ifdef __cplusplus
@@ -27,32 +29,32 @@ typedef struct hd_mesh {
 
 /* An empty mesh with room for nvert vertices and npanel panels (all indices
  * -1, coordinates 0); NULL when out of memory. */
-hd_mesh *hd_mesh_alloc(int nvert, int npanel);
-void hd_mesh_free(hd_mesh *m); /* accepts NULL */
+HD_API hd_mesh *hd_mesh_alloc(int nvert, int npanel);
+HD_API void hd_mesh_free(hd_mesh *m); /* accepts NULL */
 
 /* Build a mesh from a panel soup: npanel panels of nv[p] (3 or 4) vertices,
  * xyz[12 p + 3 j + c] (m); vertices closer than tol (m) are welded into one,
  * a quadrilateral with two coincident vertices becomes a triangle. NULL with
  * a message on bad input (a panel with fewer than 3 distinct vertices is
  * kept as degenerate only when keep_degenerate is set, for hd_mesh_check). */
-hd_mesh *hd_mesh_from_panels(int npanel, const double *xyz, const int *nv, double tol,
+HD_API hd_mesh *hd_mesh_from_panels(int npanel, const double *xyz, const int *nv, double tol,
                              int keep_degenerate, char *err, size_t errlen);
 
 /* A new mesh holding a's panels then b's (vertices not shared between the
  * two; no checks: the result may be non-manifold, e.g. a hull plus its BEM
  * lid). NULL when out of memory or either is NULL. */
-hd_mesh *hd_mesh_merge(const hd_mesh *a, const hd_mesh *b);
+HD_API hd_mesh *hd_mesh_merge(const hd_mesh *a, const hd_mesh *b);
 
 /* Split m into its hull and its BEM lid: panels with every vertex at z = 0
  * (within tol, m) go to *lid (WAMIT's convention for irregular-frequency
  * removal: the lid panels sit in the hull's file), the others to *hull.
  * *lid is NULL when there is none. Returns 0 or HD_ENOMEM. */
-int hd_mesh_split_lid(const hd_mesh *m, double tol, hd_mesh **hull, hd_mesh **lid);
+HD_API int hd_mesh_split_lid(const hd_mesh *m, double tol, hd_mesh **hull, hd_mesh **lid);
 
 /* Vertices of panel p (3 or 4). */
-int hd_mesh_panel_nv(const hd_mesh *m, int p);
+HD_API int hd_mesh_panel_nv(const hd_mesh *m, int p);
 /* Unit normal (by the vertex order), area (m^2) and centroid (m) of panel p. */
-void hd_mesh_panel_geometry(const hd_mesh *m, int p, double normal[3], double *area,
+HD_API void hd_mesh_panel_geometry(const hd_mesh *m, int p, double normal[3], double *area,
                             double centroid[3]);
 
 /* Checks. Returns 0 when the mesh is sound, else HD_EINVAL with a message
@@ -63,12 +65,12 @@ void hd_mesh_panel_geometry(const hd_mesh *m, int p, double normal[3], double *a
  * vertices deeper than tol below z = 0), and normals pointing into the hull
  * (negative enclosed volume). Edges open at or above the waterline are
  * allowed (a wetted-surface mesh ends at z = 0). */
-int hd_mesh_check(const hd_mesh *m, double tol, char *err, size_t errlen);
+HD_API int hd_mesh_check(const hd_mesh *m, double tol, char *err, size_t errlen);
 
 /* Make the orientation consistent across shared edges and outward (positive
  * enclosed volume of each connected piece). Returns the number of panels
  * flipped (>= 0), or HD_EINVAL. */
-int hd_mesh_orient(hd_mesh *m);
+HD_API int hd_mesh_orient(hd_mesh *m);
 
 /* ---- the barge family ---------------------------------------------------- */
 
@@ -94,7 +96,7 @@ typedef struct hd_barge_def {
 } hd_barge_def;
 
 /* A closed 40 x 40 x 10 m box at 4 m draft, 1 m panels, no openings. */
-hd_barge_def hd_barge_default(void);
+HD_API hd_barge_def hd_barge_default(void);
 
 /* Presets:
  *  "owc4": the seed paper's 4-chamber barge: 40 x 40 x 10 m, draft 4 m, four
@@ -107,19 +109,19 @@ hd_barge_def hd_barge_default(void);
  *          10 x 10 m moonpool capped by a plate 0.01 m below still water.
  *  "box":  the closed 40 x 40 x 10 m box at draft 4 m (6400 m^3).
  * Returns 0, or HD_EINVAL for an unknown name. */
-int hd_barge_preset(const char *name, hd_barge_def *out);
+HD_API int hd_barge_preset(const char *name, hd_barge_def *out);
 
 /* Add n chambers of inner size sx x sy on an nx x ny grid centred on the
  * origin, separated by walls of thickness wall (m). HD_EINVAL when they do
  * not fit the list. */
-int hd_barge_add_chamber_grid(hd_barge_def *d, int nx, int ny, double sx, double sy, double wall);
+HD_API int hd_barge_add_chamber_grid(hd_barge_def *d, int nx, int ny, double sx, double sy, double wall);
 
 /* Generate the closed hull surface (keel, sides, deck, opening walls, caps):
  * conforming quadrilaterals no larger than panel_size, a grid line at the
  * waterline, symmetric when the geometry is. NULL with a message on bad
  * geometry (an opening outside the hull, two openings overlapping or
  * touching, a cap outside the draft). */
-hd_mesh *hd_barge_mesh(const hd_barge_def *d, char *err, size_t errlen);
+HD_API hd_mesh *hd_barge_mesh(const hd_barge_def *d, char *err, size_t errlen);
 
 /* The interior free-surface lid of the same hull for the BEM solver's
  * irregular-frequency removal (docs/theory/bem.md): quadrilaterals at z = 0
@@ -129,7 +131,7 @@ hd_mesh *hd_barge_mesh(const hd_barge_def *d, char *err, size_t errlen);
  * edges meet the hull's waterline vertices. Not a physical surface: keep it
  * out of hydrostatics, Froude-Krylov and rendering (hd_mesh_merge it into a
  * copy for hd_bem only). NULL with a message as hd_barge_mesh. */
-hd_mesh *hd_barge_lid(const hd_barge_def *d, char *err, size_t errlen);
+HD_API hd_mesh *hd_barge_lid(const hd_barge_def *d, char *err, size_t errlen);
 
 /* ---- files ------------------------------------------------------------------ */
 
@@ -137,18 +139,18 @@ hd_mesh *hd_barge_lid(const hd_barge_def *d, char *err, size_t errlen);
  * per panel. Coordinates are scaled by ULEN; symmetry planes are expanded
  * into the full mesh; triangles repeat a vertex; either vertex order is
  * accepted and normals are made outward (hd_mesh_orient). */
-hd_mesh *hd_mesh_read_gdf(const char *path, char *err, size_t errlen);
+HD_API hd_mesh *hd_mesh_read_gdf(const char *path, char *err, size_t errlen);
 /* Writes the full mesh (ISX = ISY = 0, ULEN 1), counter-clockwise seen from
  * the fluid. Returns 0 or HD_EIO. */
-int hd_mesh_write_gdf(const hd_mesh *m, const char *path, double g, char *err, size_t errlen);
+HD_API int hd_mesh_write_gdf(const hd_mesh *m, const char *path, double g, char *err, size_t errlen);
 
 /* STL, ASCII or binary (detected); quadrilaterals are written as two triangles.
  * Normals are made outward on reading. */
-hd_mesh *hd_mesh_read_stl(const char *path, char *err, size_t errlen);
-int hd_mesh_write_stl(const hd_mesh *m, const char *path, int binary, char *err, size_t errlen);
+HD_API hd_mesh *hd_mesh_read_stl(const char *path, char *err, size_t errlen);
+HD_API int hd_mesh_write_stl(const hd_mesh *m, const char *path, int binary, char *err, size_t errlen);
 
 /* By the file name's ending: .gdf (any case) or .stl. */
-hd_mesh *hd_mesh_read(const char *path, char *err, size_t errlen);
+HD_API hd_mesh *hd_mesh_read(const char *path, char *err, size_t errlen);
 
 /* ---- hydrostatics ------------------------------------------------------------ */
 
@@ -168,7 +170,7 @@ typedef struct hd_mesh_hydrostatics {
  * rho (kg/m^3), g (m/s^2), about ref (m). The gravity terms -m g z_G (C44,
  * C55) and m g x_G, m g y_G (C46, C56) use mass (kg) and cog (m); mass 0 or
  * cog NULL leaves them out (the .hst of a WAMIT run with VCG = 0). */
-int hd_mesh_hydrostatics_compute(const hd_mesh *m, double rho, double g, const double ref[3],
+HD_API int hd_mesh_hydrostatics_compute(const hd_mesh *m, double rho, double g, const double ref[3],
                                  double mass, const double cog[3], hd_mesh_hydrostatics *out);
 
 /* ---- model part of the nonlinear force -------------------------------------- */
@@ -193,7 +195,7 @@ typedef struct hd_mesh_set {
   hd_mesh_body *item;
 } hd_mesh_set;
 
-void hd_mesh_set_free(hd_mesh_set *s); /* accepts NULL */
+HD_API void hd_mesh_set_free(hd_mesh_set *s); /* accepts NULL */
 
 #ifdef __cplusplus
 }

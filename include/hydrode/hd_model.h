@@ -15,6 +15,8 @@
 #ifndef HYDRODE_HD_MODEL_H
 #define HYDRODE_HD_MODEL_H
 
+#include "hd_export.h"
+
 #include <stddef.h>
 
 #include "hd_turbine.h"
@@ -213,19 +215,19 @@ typedef struct hd_model {
  * strings applied on top of the file (as `--set`), may be NULL when noverride
  * is 0. On failure returns NULL and writes "file:line:column: key.path: what"
  * into err (errlen bytes). */
-hd_model *hd_model_load(const char *path, const char *const *overrides, int noverride,
+HD_API hd_model *hd_model_load(const char *path, const char *const *overrides, int noverride,
                         char *err, size_t errlen);
 
 /* Same, from scene text in memory; `name` stands in for the file name in messages. */
-hd_model *hd_model_parse(const char *text, size_t len, const char *name,
+HD_API hd_model *hd_model_parse(const char *text, size_t len, const char *name,
                          const char *const *overrides, int noverride, char *err, size_t errlen);
 
 /* Free a model and everything it owns. Accepts NULL. Every sim made from it
  * must be destroyed first. */
-void hd_model_free(hd_model *m);
+HD_API void hd_model_free(hd_model *m);
 
 /* Index of the body with this name (case-sensitive), or -1. */
-int hd_model_body_index(const hd_model *m, const char *name);
+HD_API int hd_model_body_index(const hd_model *m, const char *name);
 
 #ifdef __cplusplus
 }

@@ -10,6 +10,8 @@
 #ifndef HYDRODE_HD_RENDER_H
 #define HYDRODE_HD_RENDER_H
 
+#include "hd_export.h"
+
 #include <stddef.h>
 
 #include "hd_model.h"
@@ -96,10 +98,10 @@ typedef struct hd_render_def {
 /* Defaults: disabled, 1280 x 720, 30 fps, duration = the simulation's,
  * antialias 1, MP4 only, directory "render", quarter camera, fov 40 deg,
  * ocean radius 15 km, 128 rings x 96 sectors, no shapes, no overlay. */
-hd_render_def hd_render_default(void);
+HD_API hd_render_def hd_render_default(void);
 
 /* Free a render definition and its shapes (hd_model_free calls it). Accepts NULL. */
-void hd_render_def_free(hd_render_def *d);
+HD_API void hd_render_def_free(hd_render_def *d);
 
 struct hd_sim;
 typedef struct hd_renderer hd_renderer;
@@ -110,40 +112,40 @@ typedef struct hd_renderer hd_renderer;
  * only (hd_render_pixels), writing nothing. The sim is read to resolve the
  * overlay channels (an unknown one is an error naming its scene line).
  * Returns NULL and writes a message into err on failure. */
-hd_renderer *hd_render_create(const hd_model *m, const struct hd_sim *sim, const char *outdir,
+HD_API hd_renderer *hd_render_create(const hd_model *m, const struct hd_sim *sim, const char *outdir,
                               char *err, size_t errlen);
 
 /* Draw the sim's current state as the next frame and write it to every
  * format. Returns 0 or HD_E... (message in hd_render_last_error). */
-int hd_render_frame(hd_renderer *r, const struct hd_sim *sim);
+HD_API int hd_render_frame(hd_renderer *r, const struct hd_sim *sim);
 
 /* Call after hd_sim_create/reset and after every step: writes every frame
  * whose time t_k = k / fps is nearest to the sim's current time (t_k <= t +
  * dt/2), until duration * fps frames are done. Returns the number of frames
  * written now (0 or more) or HD_E.... */
-int hd_render_step(hd_renderer *r, const struct hd_sim *sim);
+HD_API int hd_render_step(hd_renderer *r, const struct hd_sim *sim);
 
 /* Frames the render block asks for: round(duration * fps), at least 1. */
-int hd_render_frames_total(const hd_model *m);
+HD_API int hd_render_frames_total(const hd_model *m);
 
 /* Frames written so far. */
-int hd_render_frame_count(const hd_renderer *r);
+HD_API int hd_render_frame_count(const hd_renderer *r);
 
 /* Finish the files: flush the video, write the .pvd collection. Idempotent.
  * Returns 0 or HD_E.... */
-int hd_render_finish(hd_renderer *r);
+HD_API int hd_render_finish(hd_renderer *r);
 
 /* Finish (if not done) and free. Accepts NULL. */
-void hd_render_destroy(hd_renderer *r);
+HD_API void hd_render_destroy(hd_renderer *r);
 
 /* The last frame, RGB 8 bit, row 0 at the top, width * height * 3 bytes. */
-const unsigned char *hd_render_pixels(const hd_renderer *r, int *width, int *height);
+HD_API const unsigned char *hd_render_pixels(const hd_renderer *r, int *width, int *height);
 
 /* GL_RENDERER of the context (e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"). */
-const char *hd_render_driver(const hd_renderer *r);
+HD_API const char *hd_render_driver(const hd_renderer *r);
 
 /* Message of the last failure ("" if none). */
-const char *hd_render_last_error(const hd_renderer *r);
+HD_API const char *hd_render_last_error(const hd_renderer *r);
 
 #ifdef __cplusplus
 }

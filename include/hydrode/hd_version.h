@@ -7,6 +7,8 @@
 #ifndef HYDRODE_HD_VERSION_H
 #define HYDRODE_HD_VERSION_H
 
+#include "hd_export.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -17,7 +19,7 @@ extern "C" {
 #define HD_VERSION_STRING "0.1.0"
 
 /* The running library's version, "MAJOR.MINOR.PATCH" (static storage, never NULL). */
-const char *hd_version(void);
+HD_API const char *hd_version(void);
 
 #ifdef __cplusplus
 }

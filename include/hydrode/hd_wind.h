@@ -28,6 +28,8 @@
 #ifndef HYDRODE_HD_WIND_H
 #define HYDRODE_HD_WIND_H
 
+#include "hd_export.h"
+
 #include <stddef.h>
 #include <stdint.h>
 
@@ -100,57 +102,57 @@ typedef struct hd_wind_def {
 /* Defaults: kind NONE, speed 0, direction 0, ref_height 90 m, no shear,
  * linear timeline, Kaimal, intensity 0, class 'B', IEC length scales, seed 1,
  * time_step 0.05 s, period 600 s, inflow POINT. */
-hd_wind_def hd_wind_default(void);
+HD_API hd_wind_def hd_wind_default(void);
 
 /* Build a wind field (reads the file of HH / BTS, generates the turbulence
  * series). NULL with a message naming the file / line / field at fault. All
  * memory is allocated here; the field does not keep def's arrays. */
-struct hd_wind *hd_wind_create(const hd_wind_def *def, char *err, size_t errlen);
+HD_API struct hd_wind *hd_wind_create(const hd_wind_def *def, char *err, size_t errlen);
 
 /* Free a field. Accepts NULL. */
-void hd_wind_free(struct hd_wind *w);
+HD_API void hd_wind_free(struct hd_wind *w);
 
 /* Undisturbed wind velocity v (m/s, inertial) at point x (m, inertial) and
  * time t (s). `wind` is a const struct hd_wind * (NULL = still air: v = 0).
  * Pure and thread-safe; no allocation. The signature is aero/rotor_aero.h's
  * hd_wind_fn. With a shear law, points at or below z = 0 (power law) or
  * z = z0 (log law) get no mean wind; without one the mean is uniform. */
-void hd_wind_velocity(const void *wind, double t, const double x[3], double v[3]);
+HD_API void hd_wind_velocity(const void *wind, double t, const double x[3], double v[3]);
 
 /* The field's kind (HD_WIND_NONE for NULL). */
-hd_wind_kind hd_wind_kind_of(const struct hd_wind *w);
+HD_API hd_wind_kind hd_wind_kind_of(const struct hd_wind *w);
 
 /* Reference (hub) height, m: the shear law's and the turbulence series'
  * reference, the .bts file's hub height. 0 for NULL. */
-double hd_wind_hub_height(const struct hd_wind *w);
+HD_API double hd_wind_hub_height(const struct hd_wind *w);
 
 /* Mean horizontal speed at the hub height, m/s: the steady or turbulent
  * mean, the timeline's first point, the .hh file's first line, the .bts
  * file's uhub (what a turbine uses to pick its initial operating point). */
-double hd_wind_mean_speed(const struct hd_wind *w);
+HD_API double hd_wind_mean_speed(const struct hd_wind *w);
 
 /* Mean direction (rad, towards, from +x to +y), as hd_wind_mean_speed. */
-double hd_wind_mean_direction(const struct hd_wind *w);
+HD_API double hd_wind_mean_direction(const struct hd_wind *w);
 
 /* Power-law shear exponent of the mean profile (0 without one; the log law
  * and the files report 0). */
-double hd_wind_shear_exponent(const struct hd_wind *w);
+HD_API double hd_wind_shear_exponent(const struct hd_wind *w);
 
 /* Times over which the field is defined by its data, s: [t0, t1]. Outside it
  * the field holds its end values (timeline, HH, non-periodic BTS) or repeats
  * (turbulent series, periodic BTS: t1 - t0 is the period). Steady: [0, inf].
  * Returns 0, or HD_EINVAL for NULL. */
-int hd_wind_time_range(const struct hd_wind *w, double *t0, double *t1);
+HD_API int hd_wind_time_range(const struct hd_wind *w, double *t0, double *t1);
 
 /* Wind probes: their number, and point i (m, inertial). hd_wind_probe
  * returns 0, or HD_EINVAL for NULL or i out of range. */
-int hd_wind_probe_count(const struct hd_wind *w);
-int hd_wind_probe(const struct hd_wind *w, int i, double p[3]);
+HD_API int hd_wind_probe_count(const struct hd_wind *w);
+HD_API int hd_wind_probe(const struct hd_wind *w, int i, double p[3]);
 
 /* Sampling of the turbulence series: its time step (s) and length (samples);
  * 0 when the field has none. */
-double hd_wind_series_step(const struct hd_wind *w);
-int hd_wind_series_length(const struct hd_wind *w);
+HD_API double hd_wind_series_step(const struct hd_wind *w);
+HD_API int hd_wind_series_length(const struct hd_wind *w);
 
 /* A full-field grid on which to sample a wind field (hd_wind_write_bts):
  * TurbSim's layout, y = (iy - (ny-1)/2) dy lateral (to the left looking
@@ -171,7 +173,7 @@ typedef struct hd_wind_grid {
  * field's time t; otherwise the field's time t - ((ny-1)/2 dy)/uhub, so that
  * reading the file back with InflowWind's (and hd_wind's) convention gives
  * the same wind at x = 0. 0, or HD_EINVAL / HD_EIO with a message. */
-int hd_wind_write_bts(const struct hd_wind *w, const hd_wind_grid *grid, const char *path,
+HD_API int hd_wind_write_bts(const struct hd_wind *w, const hd_wind_grid *grid, const char *path,
                       const char *description, char *err, size_t errlen);
 
 /* Export the wind at the hub point (0, 0, hub height) as an OpenFAST
@@ -181,7 +183,7 @@ int hd_wind_write_bts(const struct hd_wind *w, const hd_wind_grid *grid, const c
  * and zero horizontal / linear shear and gust. Read with RefHt = the hub
  * height, it gives back the hub velocity at the row times (to the 9 printed
  * digits). 0, or HD_EINVAL / HD_EIO with a message. */
-int hd_wind_write_hh(const struct hd_wind *w, double t0, double dt, int nt, const char *path,
+HD_API int hd_wind_write_hh(const struct hd_wind *w, double t0, double dt, int nt, const char *path,
                      char *err, size_t errlen);
 
 #ifdef __cplusplus
