@@ -23,7 +23,8 @@ class Decay:
     """Result of :func:`decay`: the equilibrium ``offset``, the refined ``peaks`` (times and
     heights above the offset), the mean peak-to-peak ``period`` (the damped period), the mean
     logarithmic decrement ``delta`` and ``zeta = delta / sqrt(4 pi^2 + delta^2)``, and the
-    least-squares envelope ``A exp(-sigma (t - t0))`` through the peaks with its own
+    least-squares envelope ``A exp(-sigma (t - t0))`` through the peaks (the log-linear fit
+    weighted by the peak heights) with its own
     ``zeta_envelope = sigma / sqrt(sigma^2 + (2 pi / period)^2)``."""
 
     def __init__(self, offset, tp, ap, t0):
@@ -34,7 +35,9 @@ class Decay:
         self.period = float(np.mean(np.diff(tp)))
         self.delta = float(np.mean(np.log(ap[:-1] / ap[1:])))
         self.zeta = self.delta / math.sqrt(4 * math.pi ** 2 + self.delta ** 2)
-        slope, lnA = np.polyfit(tp - t0, np.log(ap), 1)
+        # weighted by the heights: a fit of the peaks themselves, which the few large early
+        # ones dominate, not of their logarithms, which the noise-level late ones would
+        slope, lnA = np.polyfit(tp - t0, np.log(ap), 1, w=ap)
         self.sigma = -float(slope)
         self.amplitude = float(math.exp(lnA))
         self.t0 = t0
