@@ -46,6 +46,16 @@ double bem_now(void) {
   return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
+/* Above this K x panel diameter the wave's phase varies across a panel:
+ * the wave term and the incident wave are integrated by the panel's Gauss
+ * points rather than sampled at its centroid, whatever the distance. With
+ * the centroid the ITI barge at 1 m panels had B33 45 % below WAMIT's at
+ * 1.8 rad/s and negative from 1.9 rad/s (-3 % and positive with the Gauss
+ * points); a 2 x 2 x 1 m box at 1/6 m panels at its irregular frequency gave
+ * B33 61.76, 61.37, 60.73 N s/m at 1/6, 1/8, 1/12 m panels with the
+ * centroid, 60.53, 60.46, 60.38 with the Gauss points (docs/theory/bem.md). */
+#define BEM_PHASE_KD 0.2
+
 /* Gauss points: 2x2 on the bilinear quadrilateral, the 3-point interior rule
  * on a triangle; weights include the area Jacobian. Neither rule has a point
  * at the centroid (the lid's log-singular self term relies on it). */
@@ -84,6 +94,51 @@ static void panel_gauss(bem_panel *p) {
   for (int g = 0; g < 4; g++) p->qw[g] *= p->area / wsum;
 }
 
+/* A warped quadrilateral (its four vertices not in one plane, e.g. a sloped
+ * panel whose coordinates a file kept to 6 or 7 digits) becomes the flat
+ * panel the solver integrates over: its vertices projected onto the plane
+ * through their mean normal to the vector area (which, like the area, is the
+ * same for the warped and the flat panel), and the centroid of that flat
+ * panel as collocation point. Without it the centroid of the warped panel
+ * lies off the plane the Rankine integrals use (hd_bem_rankine_panel projects
+ * too), by about the warp, and the panel's solid angle seen from its own
+ * centroid is +-2 pi instead of its principal value 0: the diagonal of the
+ * system is then 0 or 4 pi instead of 2 pi (issue 17: A11 of a tapered
+ * cylinder 4 to 6 times too large). Panels flat to 1e-12 of their size are
+ * left exactly as meshed. */
+static void flatten_panel(bem_panel *q) {
+  double c0[3] = {0, 0, 0}, size = 0, warp = 0;
+  for (int k = 0; k < 4; k++)
+    for (int c = 0; c < 3; c++) c0[c] += 0.25 * q->v[3 * k + c];
+  double h[4];
+  for (int k = 0; k < 4; k++) {
+    double d[3] = {q->v[3 * k] - c0[0], q->v[3 * k + 1] - c0[1], q->v[3 * k + 2] - c0[2]};
+    h[k] = d[0] * q->n[0] + d[1] * q->n[1] + d[2] * q->n[2];
+    size = fmax(size, sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
+    warp = fmax(warp, fabs(h[k]));
+  }
+  if (!(warp > 1e-12 * size)) return;
+  for (int k = 0; k < 4; k++)
+    for (int c = 0; c < 3; c++) {
+      q->v[3 * k + c] -= h[k] * q->n[c];
+      q->vimg[3 * k + c] = c == 2 ? -q->v[3 * k + c] : q->v[3 * k + c];
+    }
+  /* Centroid of the flat quadrilateral: its two triangles from vertex 0,
+   * weighted by their areas signed along n. */
+  double a = 0, cs[3] = {0, 0, 0};
+  for (int t = 1; t <= 2; t++) {
+    const double *p0 = q->v, *p1 = q->v + 3 * t, *p2 = q->v + 3 * t + 3;
+    double e1[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
+    double e2[3] = {p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
+    double at = 0.5 * ((e1[1] * e2[2] - e1[2] * e2[1]) * q->n[0] + (e1[2] * e2[0] - e1[0] * e2[2]) * q->n[1] +
+                       (e1[0] * e2[1] - e1[1] * e2[0]) * q->n[2]);
+    a += at;
+    for (int c = 0; c < 3; c++) cs[c] += at * (p0[c] + p1[c] + p2[c]) / 3.0;
+  }
+  if (a > 0)
+    for (int c = 0; c < 3; c++) q->c[c] = cs[c] / a;
+}
+
 /* Fill panel q from mesh panel p (of body b; index = its number over all the
  * bodies' meshes); lid panels are snapped to z = 0 exactly. */
 static int make_panel(const hd_mesh *m, int p, int lid, int b, int index, const char *pre,
@@ -102,6 +157,7 @@ static int make_panel(const hd_mesh *m, int p, int lid, int b, int index, const 
     q->vimg[3 * k + 2] = -z;
   }
   hd_mesh_panel_geometry(m, p, q->n, &q->area, q->c);
+  if (nv == 4 && !lid) flatten_panel(q);
   if (lid) q->c[2] = 0.0;
   q->diam = 0;
   for (int k = 0; k < nv; k++) {
@@ -262,6 +318,20 @@ int hd_bem_solver_create_bodies(const hd_mesh *const *mesh, int nbody, const hd_
                   s->P[p].mesh_index + 1, s->P[p].v[3 * k + 2], s->depth);
         break;
       }
+  if (!rc) {
+    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    s->zmin = 0;
+    for (int p = 0; p < s->np; p++)
+      for (int k = 0; k < s->P[p].nv; k++) {
+        const double *v = s->P[p].v + 3 * k;
+        for (int c = 0; c < 2; c++) {
+          lo[c] = fmin(lo[c], v[c]);
+          hi[c] = fmax(hi[c], v[c]);
+        }
+        s->zmin = fmin(s->zmin, v[2]);
+      }
+    s->rmax = hypot(hi[0] - lo[0], hi[1] - lo[1]);
+  }
   if (!rc) rc = bem_symmetry_setup(s, def->symmetry);
   if (!rc) {
     size_t nn = (size_t)s->ng * s->nr * s->nr;
@@ -328,17 +398,22 @@ int hd_bem_solver_info(const hd_bem_solver *s, int nhead, hd_bem_info *out) {
  * part is subtracted at the Gauss points and integrated exactly
  * (hd_bem_lid_panel). */
 void bem_wave_panel(const hd_bem_solver *s, double K, const double x[3], int xlid,
-                       const bem_panel *p, double complex *sw, double complex *dw) {
+                    const bem_panel *p, const bem_depth_table *dt, double complex *sw,
+                    double complex *dw) {
   double d2 = 0;
   for (int c = 0; c < 3; c++) d2 += (x[c] - p->c[c]) * (x[c] - p->c[c]);
-  int nq = d2 < s->def.near * s->def.near * p->diam * p->diam ? p->nq : 1;
+  /* The centroid alone also misses the wave's phase across a panel of
+   * K diam > BEM_PHASE_KD (error ~ (K diam)^2 / 24 per panel, of one sign). */
+  int nq = d2 < s->def.near * s->def.near * p->diam * p->diam || K * p->diam > BEM_PHASE_KD ? p->nq : 1;
   int logsub = xlid && p->lid && nq > 1;
   double complex a = 0, b = 0;
   for (int q = 0; q < nq; q++) {
     const double *xq = nq == 1 ? p->c : p->q[q];
     double wq = nq == 1 ? p->area : p->qw[q];
     double complex gw, gg[3];
-    if (isfinite(s->depth)) /* gg[2] becomes dGw/dzeta: Gw_h is not a function of z + zeta */
+    if (dt) /* gg[2] becomes dGw/dzeta: Gw_h is not a function of z + zeta */
+      bem_green_wave_depth_tab(dt, x, xq, &gw, dw ? gg : NULL, dw ? &gg[2] : NULL);
+    else if (isfinite(s->depth))
       hd_bem_green_wave_depth_ex(K, s->depth, x, xq, &gw, dw ? gg : NULL, dw ? &gg[2] : NULL, 1);
     else s->green(K, x, xq, &gw, dw ? gg : NULL);
     if (logsub) {
@@ -355,6 +430,10 @@ void bem_wave_panel(const hd_bem_solver *s, double K, const double x[3], int xli
   }
   *sw = a;
   if (dw) *dw = b;
+}
+
+int bem_depth_table_for(const hd_bem_solver *s, double K, bem_depth_table *dt) {
+  return bem_depth_table_build(dt, K, s->depth, s->rmax, s->zmin);
 }
 
 int bem_solve_timed(const hd_bem_solver *s, double omega, int nhead, const double *heading,
@@ -399,6 +478,7 @@ int bem_solve_timed(const hd_bem_solver *s, double omega, int nhead, const doubl
   /* F (n6 x n6), then the excitation sums xd, xf, xh (n6 each). */
   double complex *F = calloc((size_t)n6 * n6 + 3 * (size_t)n6, sizeof *F);
   int rc = HD_OK;
+  bem_depth_table dtab, *dt = NULL;
   if (!M || !rhs || !qs || !q || !sol || !phiI || !nrm || !piv || !F) {
     rc = fail(err, errlen, HD_ENOMEM, "out of memory for the BEM system (%d unknowns)", nu);
     goto done;
@@ -419,18 +499,27 @@ int bem_solve_timed(const hd_bem_solver *s, double omega, int nhead, const doubl
     g[5] = r[0] * p->n[1] - r[1] * p->n[0];
     for (int k = 0; k < n6; k++) q[(size_t)nc * i + k] = 0;
     for (int k = 0; k < 6; k++) q[(size_t)nc * i + 6 * p->body + k] = g[k];
+    /* The incident wave over the panel: its mean over the Gauss points
+     * where K diam > 0.2 (as the wave term: the phase across the panel), the
+     * centroid's value below (where the two agree to (K diam)^2 / 24). */
+    int ng_i = K * p->diam > BEM_PHASE_KD ? p->nq : 1;
     for (int h = 0; h < nh; h++) {
       double cb = cos(heading[h]), sb = sin(heading[h]);
-      double complex pI, dn;
-      if (isfinite(s->depth)) { /* cosh k0(z + h) / cosh k0 h, k0 tanh k0 h = K */
-        double h = s->depth, z = p->c[2], e = exp(-2.0 * k0 * (z + h)), d = 1.0 + exp(-2.0 * k0 * h);
-        double complex ph = -I * def->g / omega * cexp(I * k0 * (p->c[0] * cb + p->c[1] * sb));
-        double ez = exp(k0 * z) / d;
-        pI = ph * ez * (1.0 + e);
-        dn = k0 * ph * ez * ((1.0 - e) * p->n[2] + (1.0 + e) * I * (p->n[0] * cb + p->n[1] * sb));
-      } else {
-        pI = -I * def->g / omega * cexp(K * p->c[2] + I * K * (p->c[0] * cb + p->c[1] * sb));
-        dn = pI * K * (p->n[2] + I * (p->n[0] * cb + p->n[1] * sb));
+      double complex pI = 0, dn = 0;
+      for (int g = 0; g < ng_i; g++) {
+        const double *c = ng_i == 1 ? p->c : p->q[g];
+        double wg = ng_i == 1 ? 1.0 : p->qw[g] / p->area;
+        if (isfinite(s->depth)) { /* cosh k0(z + h) / cosh k0 h, k0 tanh k0 h = K */
+          double h = s->depth, z = c[2], e = exp(-2.0 * k0 * (z + h)), d = 1.0 + exp(-2.0 * k0 * h);
+          double complex ph = -I * def->g / omega * cexp(I * k0 * (c[0] * cb + c[1] * sb));
+          double ez = exp(k0 * z) / d;
+          pI += wg * ph * ez * (1.0 + e);
+          dn += wg * k0 * ph * ez * ((1.0 - e) * p->n[2] + (1.0 + e) * I * (p->n[0] * cb + p->n[1] * sb));
+        } else {
+          double complex pg = -I * def->g / omega * cexp(K * c[2] + I * K * (c[0] * cb + c[1] * sb));
+          pI += wg * pg;
+          dn += wg * pg * K * (p->n[2] + I * (p->n[0] * cb + p->n[1] * sb));
+        }
       }
       phiI[(size_t)nh * i + h] = pI;
       q[(size_t)nc * i + n6 + h] = -dn;
@@ -446,6 +535,17 @@ int bem_solve_timed(const hd_bem_solver *s, double omega, int nhead, const doubl
         qs[((size_t)ps * nrw + j) * nc + k] = a / ng;
       }
   double t_wave = 0, t_rank = 0;
+  /* Finite depth: the seabed's smooth part of G tabulated for this K over
+   * the panels' range (green_finite_table.c), read-only in the loop. */
+  if (isfinite(s->depth) && K > 0 && s->depth * K <= 1e3 && !s->depth_direct) {
+    double t0 = tm ? bem_now() : 0;
+    if (bem_depth_table_for(s, K, &dtab)) {
+      rc = fail(err, errlen, HD_ENOMEM, "out of memory for the finite-depth table");
+      goto done;
+    }
+    dt = &dtab;
+    if (tm) t_wave += bem_now() - t0;
+  }
   for (int i = 0; i < nu; i++) {
     const double *x = s->P[s->img[i * ng]].c;
     int xlid = i >= nrw;
@@ -457,7 +557,7 @@ int bem_solve_timed(const hd_bem_solver *s, double omega, int nhead, const doubl
         double t0 = tm ? bem_now() : 0;
         for (int r = 0; r < ng; r++) {
           double complex sw, dw = 0;
-          bem_wave_panel(s, K, x, xlid, &s->P[s->img[j * ng + r]], &sw, wet ? &dw : NULL);
+          bem_wave_panel(s, K, x, xlid, &s->P[s->img[j * ng + r]], dt, &sw, wet ? &dw : NULL);
           for (int ps = 0; ps < ng; ps++) {
             int chi = bem_chi(s->elem[ps], s->elem[r]);
             ws[ps] += chi * sw;
@@ -576,6 +676,7 @@ int bem_solve_timed(const hd_bem_solver *s, double omega, int nhead, const doubl
     tm->lu = t_lu;
   }
 done:
+  if (dt) bem_depth_table_free(dt);
   free(M);
   free(rhs);
   free(qs);

@@ -67,6 +67,32 @@ HD_API void hd_mesh_panel_geometry(const hd_mesh *m, int p, double normal[3], do
  * allowed (a wetted-surface mesh ends at z = 0). */
 HD_API int hd_mesh_check(const hd_mesh *m, double tol, char *err, size_t errlen);
 
+/* What makes a constant-panel BEM inaccurate, measured over the panels
+ * below the waterline (docs/theory/bem.md, "What mesh for 2 %"). */
+#define HD_MESH_ASPECT_WARN 20.0 /* longest edge^2 / area: above what the verification meshes use (18) */
+#define HD_MESH_JUMP_WARN 3.0    /* size ratio of two panels sharing an edge */
+#define HD_MESH_WARP_WARN 1e-3   /* vertex distance from the panel's mean plane / panel size */
+
+typedef struct hd_mesh_quality {
+  int nwet;             /* panels with a vertex below z = 0 */
+  int ncross;           /* panels cut by the waterline (vertices below and above z = 0): the BEM refuses them */
+  int cross_panel;      /* the first of them, 1-based (0: none) */
+  double aspect_max;    /* largest longest-edge^2 / area (1 a square, 2.3 an equilateral triangle) */
+  int aspect_panel;     /* 1-based */
+  int naspect;          /* wetted panels above HD_MESH_ASPECT_WARN */
+  double jump_max;      /* largest size ratio (sqrt of the areas) of two wetted panels sharing an edge */
+  int jump_panel[2];    /* the pair, 1-based */
+  int njump;            /* shared edges above HD_MESH_JUMP_WARN */
+  double warp_max;      /* largest vertex distance from a quadrilateral's mean plane / its size */
+  int warp_panel;       /* 1-based */
+  int nwarp;            /* above HD_MESH_WARP_WARN (the BEM solves their flat projections) */
+  double size_min, size_max; /* m, smallest and largest sqrt(area) of the wetted panels */
+} hd_mesh_quality;
+
+/* Measure m's panels below the waterline. Returns 0, HD_EINVAL (NULL) or
+ * HD_ENOMEM. */
+int hd_mesh_quality_compute(const hd_mesh *m, hd_mesh_quality *q);
+
 /* Make the orientation consistent across shared edges and outward (positive
  * enclosed volume of each connected piece). Returns the number of panels
  * flipped (>= 0), or HD_EINVAL. */
@@ -132,6 +158,44 @@ HD_API hd_mesh *hd_barge_mesh(const hd_barge_def *d, char *err, size_t errlen);
  * out of hydrostatics, Froude-Krylov and rendering (hd_mesh_merge it into a
  * copy for hd_bem only). NULL with a message as hd_barge_mesh. */
 HD_API hd_mesh *hd_barge_lid(const hd_barge_def *d, char *err, size_t errlen);
+
+/* ---- bodies of revolution (spars, columns, buoys, heave plates) ----------- */
+
+#define HD_REVOLUTION_MAX_POINTS 256
+
+/* A hull of revolution about a vertical axis: the profile (r, z) from the
+ * top down, each straight segment between two profile points meshed as a
+ * cylinder (r constant), a cone or a flat ring (z constant). */
+typedef struct hd_revolution_def {
+  int npoint;                          /* profile points, 2 .. HD_REVOLUTION_MAX_POINTS */
+  double r[HD_REVOLUTION_MAX_POINTS];  /* m, radius of each profile point, >= 0 */
+  double z[HD_REVOLUTION_MAX_POINTS];  /* m, height of each, undisplaced frame (z up), non-increasing */
+  double panel_size;                   /* m, largest panel side along the profile and round */
+  int rows[HD_REVOLUTION_MAX_POINTS];  /* rows of segment k (points k, k + 1); 0: from panel_size. A segment the waterline cuts is cut there and meshed from panel_size */
+  double grading;                      /* first row at a sharp corner of the profile (a turn > 30 deg, e.g. a keel edge) and below the waterline, as a fraction of panel_size, rows then growing by 1.25 each up to panel_size; 1: uniform rows */
+  int nsector;                         /* panels round; 0: the smallest multiple of 4 with arcs <= panel_size at the largest radius (at least 8) */
+  double center[2];                    /* m, (x, y) of the axis */
+} hd_revolution_def;
+
+/* Parse "R,Z/R,Z/..." (m; at least two points, top down) into d's profile,
+ * panel size 1 m, grading 0.1, nsector 0, axis at the origin. Returns 0, or HD_EINVAL
+ * with a message. */
+int hd_revolution_parse(const char *text, hd_revolution_def *d, char *err, size_t errlen);
+
+/* The closed surface swept by the profile: each segment cut into equal rows
+ * no longer than panel_size (or into rows[k]), a row boundary added at z = 0 where the profile
+ * crosses it (the BEM's waterline grid line), the ends closed by flat discs
+ * when their radius is > 0; quadrilaterals, triangles round the axis,
+ * normals out, symmetric about x = 0 and y = 0 (about the axis) when nsector
+ * is a multiple of 4. NULL with a message on a bad profile (fewer than two
+ * points, a negative radius, z increasing downwards, a zero-length segment). */
+hd_mesh *hd_revolution_mesh(const hd_revolution_def *d, char *err, size_t errlen);
+
+/* The BEM's interior lid for the same hull: a disc at z = 0 of the
+ * waterline radius on the hull's waterline vertices (hd_barge_lid's role),
+ * normals up. NULL with a message as hd_revolution_mesh, or when the
+ * profile does not cross z = 0 with a radius > 0 (no waterplane). */
+hd_mesh *hd_revolution_lid(const hd_revolution_def *d, char *err, size_t errlen);
 
 /* ---- files ------------------------------------------------------------------ */
 

@@ -6,6 +6,8 @@
 #include <stdint.h>
 #include <cmocka.h>
 
+#include <hydrode/hd_mesh.h>
+
 #include "test_cli_util.h"
 #include "test_util.h"
 
@@ -97,6 +99,84 @@ static void test_broken(void **st) {
   result_free(&r);
 }
 
+/* revolve:: the polyhedral volume exactly (n-gon sections: the frustum
+ * volumes times n sin(2 pi/n)/(2 pi)); --write --lid puts the lid panels
+ * (z = 0) in the file after the hull's, and the file's hull is the same. */
+static void test_revolve(void **st) {
+  (void)st;
+  cli_result r = run_cli(dir, "mesh-info revolve:2,0/2,-3/0,-3 --panel-size 1 --sectors 16 --json");
+  assert_int_equal(r.code, 0);
+  double f = 16 * sin(2 * M_PI / 16) / (2 * M_PI);
+  double V = f * M_PI * 4 * 3;
+  assert_true(fabs(key(r.out, "volume") / V - 1) < 1e-9);
+  assert_true(fabs(key(r.out, "waterplane_area") / (f * M_PI * 4) - 1) < 1e-9);
+  result_free(&r);
+  char args[2048];
+  snprintf(args, sizeof args,
+           "mesh-info revolve:2,0/2,-3/0,-3 --panel-size 1 --sectors 16 --write '%s/cyl.gdf' --lid", dir);
+  r = run_cli(dir, args);
+  assert_int_equal(r.code, 0);
+  result_free(&r);
+  char path[700];
+  snprintf(path, sizeof path, "%s/cyl.gdf", dir);
+  char *gdf = slurp(path);
+  int npan = 0;
+  const char *p = gdf;
+  for (int line = 0; line < 3 && p; line++) p = strchr(p, '\n') ? strchr(p, '\n') + 1 : NULL;
+  assert_non_null(p);
+  npan = atoi(p);
+  /* The generator's hull and lid, in that order. */
+  hd_revolution_def d;
+  char e[256];
+  assert_int_equal(hd_revolution_parse("2,0/2,-3/0,-3", &d, e, sizeof e), 0);
+  d.nsector = 16;
+  hd_mesh *hull = hd_revolution_mesh(&d, e, sizeof e), *lid = hd_revolution_lid(&d, e, sizeof e);
+  assert_int_equal(npan, hull->npanel + lid->npanel);
+  assert_int_equal(lid->npanel, 16 * 2);
+  hd_mesh_free(hull);
+  hd_mesh_free(lid);
+  free(gdf);
+  snprintf(args, sizeof args, "mesh-info '%s/cyl.gdf' --json", dir);
+  r = run_cli(dir, args);
+  /* Read back whole: the lid closes the open top (its panels at z = 0 add
+   * no volume); hydrode bem splits it off for the solver (test_bem_cli). */
+  assert_int_equal(r.code, 0);
+  assert_true(fabs(key(r.out, "volume") / V - 1) < 1e-9);
+  result_free(&r);
+  r = run_cli(dir, "mesh-info revolve:2,0/2,-3/0,-3 --lid");
+  assert_int_equal(r.code, 1);
+  assert_non_null(strstr(r.err, "--lid goes with --write"));
+  result_free(&r);
+  r = run_cli(dir, "mesh-info revolve:2,0/2,3 --panel-size 1");
+  assert_int_equal(r.code, 1);
+  assert_non_null(strstr(r.err, "goes up"));
+  result_free(&r);
+}
+
+/* The BEM quality block: numbers and warnings (the ITI barge's 0.01 m
+ * moonpool strip), none for the box, JSON keys. */
+static void test_quality(void **st) {
+  (void)st;
+  cli_result r = run_cli(dir, "mesh-info barge:iti --panel-size 1");
+  assert_int_equal(r.code, 0); /* warnings do not fail the checks */
+  printf("%s", strstr(r.out, "BEM mesh quality"));
+  assert_non_null(strstr(r.out, "aspect ratio up to 100 "));
+  assert_non_null(strstr(r.out, "warning: 160 panels with aspect ratio"));
+  assert_non_null(strstr(r.out, "warning: 160 neighbour pairs"));
+  result_free(&r);
+  r = run_cli(dir, "mesh-info barge:box --panel-size 4");
+  assert_int_equal(r.code, 0);
+  assert_non_null(strstr(r.out, "BEM mesh quality"));
+  assert_null(strstr(r.out, "warning"));
+  result_free(&r);
+  r = run_cli(dir, "mesh-info barge:iti --panel-size 1 --json");
+  assert_int_equal(r.code, 0);
+  assert_true(fabs(key(r.out, "aspect_max") - 100) < 1e-6);
+  assert_true(key(r.out, "aspect_over") == 160 && key(r.out, "waterline_cut") == 0);
+  assert_true(fabs(key(r.out, "jump_max") - 9.987) < 0.01);
+  result_free(&r);
+}
+
 int main(void) {
   snprintf(dir, sizeof dir, "%s/tests/mesh_info", HD_BUILD_DIR);
   char cmd[700];
@@ -106,6 +186,8 @@ int main(void) {
       cmocka_unit_test(test_owc4_json),
       cmocka_unit_test(test_scene_and_gdf),
       cmocka_unit_test(test_broken),
+      cmocka_unit_test(test_revolve),
+      cmocka_unit_test(test_quality),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
