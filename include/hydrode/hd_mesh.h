@@ -91,7 +91,7 @@ typedef struct hd_mesh_quality {
 
 /* Measure m's panels below the waterline. Returns 0, HD_EINVAL (NULL) or
  * HD_ENOMEM. */
-int hd_mesh_quality_compute(const hd_mesh *m, hd_mesh_quality *q);
+HD_API int hd_mesh_quality_compute(const hd_mesh *m, hd_mesh_quality *q);
 
 /* Make the orientation consistent across shared edges and outward (positive
  * enclosed volume of each connected piece). Returns the number of panels
@@ -180,7 +180,7 @@ typedef struct hd_revolution_def {
 /* Parse "R,Z/R,Z/..." (m; at least two points, top down) into d's profile,
  * panel size 1 m, grading 0.1, nsector 0, axis at the origin. Returns 0, or HD_EINVAL
  * with a message. */
-int hd_revolution_parse(const char *text, hd_revolution_def *d, char *err, size_t errlen);
+HD_API int hd_revolution_parse(const char *text, hd_revolution_def *d, char *err, size_t errlen);
 
 /* The closed surface swept by the profile: each segment cut into equal rows
  * no longer than panel_size (or into rows[k]), a row boundary added at z = 0 where the profile
@@ -189,13 +189,13 @@ int hd_revolution_parse(const char *text, hd_revolution_def *d, char *err, size_
  * normals out, symmetric about x = 0 and y = 0 (about the axis) when nsector
  * is a multiple of 4. NULL with a message on a bad profile (fewer than two
  * points, a negative radius, z increasing downwards, a zero-length segment). */
-hd_mesh *hd_revolution_mesh(const hd_revolution_def *d, char *err, size_t errlen);
+HD_API hd_mesh *hd_revolution_mesh(const hd_revolution_def *d, char *err, size_t errlen);
 
 /* The BEM's interior lid for the same hull: a disc at z = 0 of the
  * waterline radius on the hull's waterline vertices (hd_barge_lid's role),
  * normals up. NULL with a message as hd_revolution_mesh, or when the
  * profile does not cross z = 0 with a radius > 0 (no waterplane). */
-hd_mesh *hd_revolution_lid(const hd_revolution_def *d, char *err, size_t errlen);
+HD_API hd_mesh *hd_revolution_lid(const hd_revolution_def *d, char *err, size_t errlen);
 
 /* ---- files ------------------------------------------------------------------ */
 
