@@ -22,6 +22,16 @@ def _finish(fig, path, dpi):
     return fig
 
 
+def _stack_done(fig, axes, xlabel, title, path, dpi):
+    """The end of a figure of stacked panels sharing x: small ticks, the x label, the title."""
+    for ax in axes[:, 0]:
+        ax.tick_params(labelsize=8)
+    axes[-1, 0].set_xlabel(xlabel)
+    if title:
+        axes[0, 0].set_title(title, fontsize=10)
+    return _finish(fig, path, dpi)
+
+
 def _label(out, n):
     u = out.unit(n)
     return "%s (%s)" % (n, u) if u and u != "-" else n
@@ -46,11 +56,7 @@ def time_series(out, panels, path=None, title=None, dpi=110, t_range=None):
             ax.set_ylabel("(%s)" % u if u and u != "-" else "", fontsize=8)
             ax.legend(fontsize=7, ncol=min(len(chans), 8), loc="upper left", framealpha=0.7)
         ax.grid(True, lw=0.3, alpha=0.6)
-        ax.tick_params(labelsize=8)
-    axes[-1, 0].set_xlabel("time (s)")
-    if title:
-        axes[0, 0].set_title(title, fontsize=10)
-    return _finish(fig, path, dpi)
+    return _stack_done(fig, axes, "time (s)", title, path, dpi)
 
 
 def decay(out, channel, path=None, start=None, offset=None, dpi=110):
@@ -120,8 +126,4 @@ def spectra(out, channels, path=None, start=None, f_max=0.5, dpi=110, title=None
         if marks and ax is axes[0, 0]:
             ax.legend(fontsize=7, loc="upper right")
         ax.grid(True, which="both", lw=0.3, alpha=0.5)
-        ax.tick_params(labelsize=8)
-    axes[-1, 0].set_xlabel("frequency (Hz)")
-    if title:
-        axes[0, 0].set_title(title, fontsize=10)
-    return _finish(fig, path, dpi)
+    return _stack_done(fig, axes, "frequency (Hz)", title, path, dpi)
