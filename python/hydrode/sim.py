@@ -10,6 +10,7 @@ import difflib
 import math
 import os
 import struct
+import weakref
 
 import numpy as np
 
@@ -92,6 +93,7 @@ class Model:
         if not p:
             raise SceneError(_text(err.value) or "scene could not be loaded")
         self._p = p
+        self._sims = weakref.WeakSet()
         self.overrides = ov
         d = ctypes.cast(p, ctypes.POINTER(_lib.ModelDef)).contents
         self._def = d  # a view into the C model (valid while it lives)
@@ -122,7 +124,9 @@ class Model:
         return _steps_to(self.dt, self.duration)
 
     def close(self):
-        """Free the model now (every sim made from it must be closed first)."""
+        """Free the model now; HydrodeError while a sim made from it is open."""
+        if any(s._p for s in self._sims):
+            raise HydrodeError("model %r still has open sims: close them first" % self.name)
         if self._p:
             _L.hd_model_free(self._p)
             self._p = None
@@ -165,6 +169,7 @@ class Sim:
             if not _ptr:
                 raise from_code(HD_EINVAL, _text(err.value) or "sim could not be created")
         self._p = _ptr
+        self.model._sims.add(self)
         self._ctrl = None  # the turbine controller callback, kept alive
         self._build_tables()
 
@@ -184,7 +189,6 @@ class Sim:
         self._state_buf = (ctypes.c_double * ns)()
         self._inputs = []
         self._input_index = {}
-        ni = _L.hd_sim_input_count(p)
         i = 0
         while True:  # the inputs, then their aliases (indices from count on)
             name = _L.hd_sim_input_name(p, i)
@@ -193,7 +197,6 @@ class Sim:
             self._inputs.append(Input(_text(name), _text(_L.hd_sim_input_unit(p, i))))
             self._input_index[_text(name)] = i
             i += 1
-        self._ninput = ni
         self._wrench = (ctypes.c_double * 6)()
         self._value = ctypes.c_double()
 
@@ -289,9 +292,7 @@ class Sim:
         from .outfile import Output
         names = ["Time"] + [self._channels[i].name for i in idx]
         units = ["s"] + [self._channels[i].unit for i in idx]
-        data = np.column_stack([np.array(rec[0])] + [np.array(rec[1]).reshape(len(rec[0]), len(idx))[:, j]
-                                                     for j in range(len(idx))]) if rec[0] else \
-            np.zeros((0, len(names)))
+        data = np.column_stack([np.array(rec[0]), np.array(rec[1]).reshape(len(rec[0]), len(idx))])
         return Output(names, units, data, description=self.model.title, source="hydrode.Sim.run")
 
     # ---- time ----

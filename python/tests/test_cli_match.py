@@ -91,3 +91,8 @@ def test_run_out_writes_the_cli_files(tmp_path):
             a, b = a[2:], b[2:]
         assert len(a) == len(b) > 100
         assert a == b
+    # the same rows recorded in Python (Sim.run(record="outputs"))
+    rec = hydrode.Sim(scene, set=NO_VIDEO).run(record="outputs")
+    csv = (tmp_path / "cli" / "iti_barge_pitch_decay.csv").read_text().splitlines()
+    assert csv[0] == ",".join("%s [%s]" % (n, rec.units[n]) for n in rec.names)
+    assert [",".join("%.9g" % x for x in row) for row in rec.data] == csv[1:]

@@ -213,8 +213,13 @@ def test_turbine_controller_callback_and_its_errors():
 def test_scene_text_and_close():
     text = open(os.path.join(TEST_SCENES, "box_heave.yaml")).read()
     m = hydrode.Model(text=text, name="inline.yaml")
+    other = hydrode.Sim(m)
     with hydrode.Sim(m) as sim:
         sim.run(until=1.0)
         assert abs(sim.t - 1.0) < 1e-9
     assert sim._p is None
+    with pytest.raises(hydrode.HydrodeError, match="open sims"):
+        m.close()  # `other` still uses it
+    other.close()
+    m.close()
     assert hydrode.library_version() == hydrode.__version__
