@@ -47,7 +47,7 @@ def test_python_pitch_feedback_reproduces_the_native_run():
     nat, a = _run_native("pitch_feedback")
     py, b = _run_python(PitchFeedback("iti", gain=2.0))
     names = [c.name for c in nat.channels]
-    assert a.shape == b.shape == (3201, len(names))
+    assert a.shape == b.shape == (nat.model.steps + 1, len(names))
     worst, j = _worst(a, b, [c.unit for c in nat.channels])
     assert worst <= 1e-9, (worst, names[j])
     pitch = a[:, names.index("BldPitch1")]
@@ -75,7 +75,7 @@ def test_python_baseline_reproduces_the_native_run_and_the_callback_too():
 
     sim.set_turbine_controller(cb)
     rows = [sim.values]
-    for _ in range(3200):
+    for _ in range(sim.model.steps):
         sim.step()
         rows.append(sim.values)
     worst, _ = _worst(a, np.array(rows), units)

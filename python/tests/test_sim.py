@@ -31,7 +31,8 @@ def test_model_fields_are_the_scene_files(op):
     assert op.name == y["name"] and op.title == y["title"]
     assert op.water_depth == y["environment"]["water_depth"]
     assert op.scene_path.endswith("scenes/iti_barge_operating.yaml")
-    assert op.steps == 3200 and op.formulation == "multibody"
+    assert op.steps == round(y["simulation"]["duration"] / y["simulation"]["dt"])
+    assert op.formulation == "multibody"
     m = hydrode.Model(OPERATING, set={"simulation.dt": 0.025, "outputs.decimation": 2,
                                       "simulation.formulation": "single-body"})
     assert (m.dt, m.decimation, m.formulation, m.steps) == (0.025, 2, "single-body", 1600)
