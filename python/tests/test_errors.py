@@ -46,7 +46,9 @@ def test_the_key_and_the_override():
     assert err.key == "simulation.dt" and err.line > 0 and err.column > 0
     assert err.what == "must be > 0, got -1 (value from --set)"
     with pytest.raises(hydrode.SceneError) as e:
-        hydrode.Model(text="simulation: {dt: 0.01, duration: 1}\nbodies: [{name: a, mass: -1, center_of_mass: [0, 0, 0], inertia: [1, 1, 1]}]\n", name="mine.yaml")
+        hydrode.Model(text="simulation: {dt: 0.01, duration: 1}\n"
+                           "bodies: [{name: a, mass: -1, center_of_mass: [0, 0, 0], inertia: [1, 1, 1]}]\n",
+                      name="mine.yaml")
     assert e.value.file == "mine.yaml" and e.value.line == 2 and e.value.key == "bodies[0].mass", e.value
 
 
