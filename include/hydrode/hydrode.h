@@ -10,5 +10,6 @@
 #include "hd_output.h"
 #include "hd_wind.h"
 #include "hd_render.h"
+#include "hd_linear.h"
 
 #endif
