@@ -22,6 +22,8 @@
 #ifndef HYDRODE_HD_LINEAR_H
 #define HYDRODE_HD_LINEAR_H
 
+#include "hd_export.h"
+
 #include <stddef.h>
 
 #include "hd_sim.h"
@@ -46,7 +48,7 @@ typedef struct hd_lin_opts {
   double step;                /* relative finite-difference step (default 1e-5; see the docs) */
 } hd_lin_opts;
 
-hd_lin_opts hd_lin_default(void);
+HD_API hd_lin_opts hd_lin_default(void);
 
 /* A linear model. Matrices row-major: A nx x nx, B nx x nu, C ny x nx, D ny x nu. */
 typedef struct hd_linear {
@@ -73,8 +75,8 @@ typedef struct hd_linear {
  * lines: the message says what to use), when the model's joints are not
  * all fixed or spinning hinges, for an unknown input or output name, or a
  * module that cannot be copied (a DISCON controller). */
-hd_linear *hd_sim_linearize(const hd_sim *sim, const hd_lin_opts *opts, char *err, size_t errlen);
-void hd_linear_free(hd_linear *lin);
+HD_API hd_linear *hd_sim_linearize(const hd_sim *sim, const hd_lin_opts *opts, char *err, size_t errlen);
+HD_API void hd_linear_free(hd_linear *lin);
 
 /* One mode of A: a complex pair (once, im > 0) or a real eigenvalue. */
 typedef struct hd_mode {
@@ -94,15 +96,15 @@ typedef struct hd_mode {
 
 /* The modes of lin, sorted by frequency; *out (free() it) receives *n of
  * them. 0 or HD_E... */
-int hd_linear_modes(const hd_linear *lin, hd_mode **out, int *n);
+HD_API int hd_linear_modes(const hd_linear *lin, hd_mode **out, int *n);
 
 /* The model as MATLAB .mat (level 5, through libmatio: A, B, C, D, x_op,
  * u_op, y_op, xdot_op, and the names and units as cell arrays x_names,
  * u_names, y_names, x_units, u_units, y_units, plus t) and as JSON (the same
  * keys, matrices as arrays of rows). 0, or HD_EIO with a message naming the
  * file and the cause. */
-int hd_linear_write_mat(const hd_linear *lin, const char *path, char *err, size_t errlen);
-int hd_linear_write_json(const hd_linear *lin, const char *path, char *err, size_t errlen);
+HD_API int hd_linear_write_mat(const hd_linear *lin, const char *path, char *err, size_t errlen);
+HD_API int hd_linear_write_json(const hd_linear *lin, const char *path, char *err, size_t errlen);
 
 /* Trim a turbine in steady wind: find the steady state with the rotor at
  * its current speed (open loop: solving for the generator torque, or above
@@ -120,7 +122,7 @@ typedef struct hd_trim_info {
   int pitch_regulated;    /* 1: above rated (pitch solved), 0: torque solved */
 } hd_trim_info;
 
-int hd_sim_trim(hd_sim *sim, int closed_loop, hd_trim_info *info);
+HD_API int hd_sim_trim(hd_sim *sim, int closed_loop, hd_trim_info *info);
 
 #ifdef __cplusplus
 }
