@@ -552,6 +552,35 @@ class Sim:
         sim.load(path)
         return sim
 
+    # ---- linear models (hd_linear.h, docs/linearization.md) ----
+    def linearize(self, inputs=None, outputs=None, closed_loop=False, azimuths=1, with_azimuth=False, step=None):
+        """The linear model x' = A x + B u, y = C x + D u about the sim's current state (the sim
+        is not changed): a :class:`~hydrode.linear.LinearModel` with numpy A, B, C, D and the
+        names and units of its states, inputs and outputs. ``inputs``: input names (default:
+        WindDU, GenTq, BldPitchC with a turbine, closed loop GenTqOffset and BldPitchOffset, and
+        the platform's wrench); ``outputs``: channel names (default: the platform's six
+        displacements, RotSpeed, GenPwr, RotThrust, the fairlead tensions). ``closed_loop``:
+        the native controller's law and states join the model; ``azimuths``: rotor azimuths
+        averaged over; ``step``: the relative finite-difference step. For the static
+        equilibrium, as `hydrode linearize` takes it, load the scene with its initial
+        displacements zeroed and call :meth:`equilibrium` first (or :meth:`trim`)."""
+        from .linear import linearize
+        return linearize(self, inputs, outputs, closed_loop, azimuths, with_azimuth, step)
+
+    def modes(self, **kw):
+        """The modes of the linear model about the current state (keywords as
+        :meth:`linearize`), sorted by frequency: Mode(eigenvalue, freq Hz, period s, zeta,
+        body_share, dofs [(state, share)])."""
+        return self.linearize(**kw).modes()
+
+    def trim(self, closed_loop=False):
+        """A turbine's steady state in steady wind (open loop: the rotor speed held, torque or
+        pitch and every free body's pose solved for; closed loop: with the native controller),
+        made the sim's state. Returns Trim(iterations, residual, gen_torque, pitch, rotor_speed,
+        pitch_regulated); NumericalError when it does not converge."""
+        from .linear import trim
+        return trim(self, closed_loop)
+
     @property
     def model_hash(self):
         return _L.hd_sim_model_hash(self._p)
