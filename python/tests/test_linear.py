@@ -101,3 +101,23 @@ def test_trim_is_steady():
     assert np.abs(out["BldPitch1"] - p0).max() < 1e-5  # measured 6e-7 deg
     with pytest.raises(hydrode.HydrodeError):
         hydrode.Sim(OPERATING).linearize(inputs=["NoSuchInput"])
+
+
+def test_scipy_reads_the_mat_file(tmp_path):
+    """A second reader of the .mat (libmatio's writer): SciPy's loadmat (Debian python3-scipy)."""
+    try:
+        import scipy.io
+    except ImportError:
+        if os.environ.get("CI"):
+            pytest.fail("python3-scipy is missing (.ci/deps installs it) and CI is set")
+        pytest.skip("python3-scipy not installed")
+    cli("linearize", OPERATING, "--closed-loop", "-o", tmp_path / "op")
+    m = scipy.io.loadmat(tmp_path / "op.mat")
+    lin = _at_equilibrium(OPERATING).linearize(closed_loop=True)
+    for k in ("A", "B", "C", "D"):
+        np.testing.assert_array_equal(m[k], getattr(lin, k))
+    for k in ("x_op", "u_op", "y_op", "xdot_op"):
+        np.testing.assert_array_equal(m[k].ravel(), getattr(lin, k))
+    for k in ("x_names", "u_names", "y_names", "y_units"):
+        assert [str(c[0]) for c in m[k].ravel()] == getattr(lin, k), k
+    assert float(m["t"].ravel()[0]) == lin.t
