@@ -1,5 +1,10 @@
 cmake_minimum_required(VERSION 3.18)
-project(hydrode VERSION 0.1.0 LANGUAGES C)
+# The version has one home, include/hydrode/hd_version.h (hd_version() and
+# HD_VERSION_STRING); the project's is read from there.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/include/hydrode/hd_version.h HD_VERSION_LINE
+     REGEX "^#define HD_VERSION_STRING \"[0-9]+\\.[0-9]+\\.[0-9]+\"")
+string(REGEX MATCH "[0-9]+\\.[0-9]+\\.[0-9]+" HD_VERSION "${HD_VERSION_LINE}")
+project(hydrode VERSION ${HD_VERSION} LANGUAGES C)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -13,6 +18,7 @@ if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-format-truncation)
 endif()
 
+include(GNUInstallDirs)
 include(cmake/HydrodeDeps.cmake)
 
 # Sanitizer and fuzzing builds (.ci/sanitize, tests/fuzz/run.sh). HD_SANITIZE:
@@ -37,14 +43,23 @@ endif()
 
 # ---- the library ---------------------------------------------------------
 set(HD_SOURCES
+  plugin/version.c
   plugin/error.c
   plugin/sim.c
-  plugin/sim_step.c
+  plugin/sim_state.c
+  plugin/checkpoint.c
+  plugin/lin_eval.c
+  plugin/linearize.c
+  plugin/lin_modes.c
+  plugin/lin_write.c
+  plugin/trim.c
   plugin/equilibrium.c
   plugin/added_mass.c
   plugin/single_body.c
-  plugin/substates.c
-  plugin/cvode_integrator.c
+  plugin/erk_integrator.c
+  plugin/forces.c
+  plugin/registry.c
+  plugin/multibody.c
   plugin/channels.c
   plugin/ode_world.c
   plugin/scene.c
@@ -59,6 +74,7 @@ set(HD_SOURCES
   plugin/scene_mesh.c
   plugin/scene_yaml.c
   plugin/model.c
+  plugin/model_hash.c
   plugin/output.c
   bodies/spatial.c
   bodies/composite.c
@@ -82,12 +98,15 @@ set(HD_SOURCES
   hydro/mesh.c
   hydro/mesh_clip.c
   hydro/mesh_barge.c
+  hydro/mesh_revolution.c
+  hydro/mesh_quality.c
   hydro/mesh_hydrostatics.c
   hydro/mesh_io.c
   hydro/nonlinear_fk.c
   hydro/bem/green_deep.c
   hydro/bem/green_table.c
   hydro/bem/green_finite.c
+  hydro/bem/green_finite_table.c
   hydro/bem/rankine.c
   hydro/bem/bem_radiation.c
   hydro/bem/bem_solver.c
@@ -128,6 +147,10 @@ set(HD_SOURCES
 )
 
 add_library(hydrode_objs OBJECT ${HD_SOURCES})
+# Only the public API (HD_API, include/hydrode/hd_export.h) is exported from
+# libhydrode.so; the same objects make the static library, whose internal
+# symbols the CLI, the tests and the benches still link against.
+set_target_properties(hydrode_objs PROPERTIES C_VISIBILITY_PRESET hidden)
 # The sea surface's sum over wave components is the renderer's hot loop:
 # -ffast-math lets GCC call glibc's vector sinf/cosf (libmvec) there. The file holds only
 # that display arithmetic: no NaN tests, nothing the physics uses.
@@ -139,9 +162,14 @@ add_library(hydrode SHARED $<TARGET_OBJECTS:hydrode_objs>)
 add_library(hydrode_static STATIC $<TARGET_OBJECTS:hydrode_objs>)
 foreach(t hydrode hydrode_static)
   set_target_properties(${t} PROPERTIES OUTPUT_NAME hydrode)
-  target_include_directories(${t} PUBLIC ${CMAKE_SOURCE_DIR}/include)
-  target_link_libraries(${t} PUBLIC hd::deps)
+  target_include_directories(${t} PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+                                         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 endforeach()
+# The public headers include no dependency's header, so the shared library
+# keeps its dependencies to itself; the static one (the CLI, tests and benches
+# link it) passes them on.
+target_link_libraries(hydrode PRIVATE hd::deps)
+target_link_libraries(hydrode_static PUBLIC hd::deps)
 set_target_properties(hydrode PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # ---- the command-line tool -----------------------------------------------
@@ -153,6 +181,7 @@ add_executable(hydrode_cli
   app/parse.c
   app/sanity.c
   app/signals.c
+  app/mesh_spec.c
   app/decay.c
   app/cmd_decay.c
   app/cmd_hydro_info.c
@@ -161,13 +190,77 @@ add_executable(hydrode_cli
   app/cmd_equilibrium.c
   app/cmd_aero_table.c
   app/cmd_wind.c
+  app/cmd_linearize.c
   app/cmd_render.c
   app/cmd_mesh_info.c
   app/cmd_bem.c
+  app/stats.c
+  app/rainflow.c
+  app/fatigue.c
+  app/weibull.c
+  app/sweep_file.c
+  app/sweep_override.c
+  app/sweep_prob.c
+  app/sweep_record.c
+  app/sweep_case.c
+  app/sweep_scene.c
+  app/sweep_stats.c
+  app/sweep_pool.c
+  app/sweep_local.c
+  app/sweep_mpi.c
+  app/sweep_summary.c
+  app/json.c
+  app/fileio.c
+  app/cmd_sweep.c
 )
 set_target_properties(hydrode_cli PROPERTIES OUTPUT_NAME hydrode)
 target_include_directories(hydrode_cli PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(hydrode_cli PRIVATE hydrode_static)
+# MPI (optional): `mpirun -n N hydrode sweep` shares a sweep's cases among
+# ranks (app/sweep_mpi.c); without it the other ways of running a sweep
+# work the same. Debian: libopenmpi-dev and openmpi-bin.
+option(HYDRODE_MPI "Build hydrode sweep's MPI runner when MPI is found" ON)
+if(HYDRODE_MPI)
+  find_package(MPI COMPONENTS C QUIET)
+endif()
+if(MPI_C_FOUND)
+  message(STATUS "hydrode: MPI found (${MPI_C_LIBRARIES}): sweeps run under mpirun")
+  target_link_libraries(hydrode_cli PRIVATE MPI::MPI_C)
+  set_source_files_properties(app/sweep_mpi.c PROPERTIES COMPILE_DEFINITIONS HD_HAVE_MPI=1)
+else()
+  message(STATUS "hydrode: MPI not found: sweeps run on this machine or as batch arrays, not under mpirun "
+                 "(apt-get install libopenmpi-dev openmpi-bin)")
+endif()
+
+# ---- install: library, headers, CLI, shipped scenes, pkg-config, CMake package ----
+# `cmake --install build --prefix PREFIX` gives PREFIX/lib/libhydrode.so, the
+# headers in PREFIX/include/hydrode, PREFIX/bin/hydrode, the shipped scenes
+# in PREFIX/share/hydrode/scenes, PREFIX/lib/pkgconfig/hydrode.pc and the
+# CMake package (find_package(hydrode) -> hydrode::hydrode) in
+# PREFIX/lib/cmake/hydrode. Only the shared library is installed: the static
+# one is the build's own (it carries the internal symbols the tests use).
+install(TARGETS hydrode EXPORT hydrodeTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS hydrode_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/hydrode DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hydrode/scenes)
+# The .pc file finds its prefix from where it lies (pkg-config's ${pcfiledir}),
+# so it is right for any --prefix given at install time.
+file(RELATIVE_PATH HD_PC_TO_PREFIX /p/${CMAKE_INSTALL_LIBDIR}/pkgconfig /p)
+string(REGEX REPLACE "/$" "" HD_PC_TO_PREFIX "${HD_PC_TO_PREFIX}")
+configure_file(cmake/hydrode.pc.in ${CMAKE_BINARY_DIR}/hydrode.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/hydrode.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+include(CMakePackageConfigHelpers)
+set(HD_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hydrode)
+install(EXPORT hydrodeTargets NAMESPACE hydrode:: DESTINATION ${HD_CMAKE_DIR})
+configure_package_config_file(cmake/hydrodeConfig.cmake.in ${CMAKE_BINARY_DIR}/hydrodeConfig.cmake
+  INSTALL_DESTINATION ${HD_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/hydrodeConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/hydrodeConfig.cmake ${CMAKE_BINARY_DIR}/hydrodeConfigVersion.cmake
+  DESTINATION ${HD_CMAKE_DIR})
 
 # ---- tests ---------------------------------------------------------------
 include(CTest)
@@ -212,6 +305,10 @@ if(HD_BENCH)
   set_target_properties(bench_bem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
   target_include_directories(bench_bem PRIVATE ${CMAKE_SOURCE_DIR})
   target_link_libraries(bench_bem PRIVATE hydrode_static m)
+  add_executable(bench_linearize bench/bench_linearize.c)
+  set_target_properties(bench_linearize PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+  target_compile_definitions(bench_linearize PRIVATE HD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_link_libraries(bench_linearize PRIVATE hydrode_static)
   add_executable(bench_operating bench/bench_operating.c)
   set_target_properties(bench_operating PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
   target_include_directories(bench_operating PRIVATE ${CMAKE_SOURCE_DIR})

@@ -9,7 +9,8 @@
 enum {
   APP_EXIT_OK = 0,       /* success */
   APP_EXIT_INPUT = 1,    /* bad input: scene, arguments, file I/O */
-  APP_EXIT_NUMERIC = 2   /* numerical failure during the run */
+  APP_EXIT_NUMERIC = 2,  /* numerical failure during the run */
+  APP_EXIT_CASES = 3     /* sweep: some cases failed or did not run (the summary lists them) */
 };
 
 typedef struct app_args {
@@ -20,6 +21,12 @@ typedef struct app_args {
   int csv;                    /* run: also write CSV */
   int quiet;                  /* run: no progress bar */
   int deterministic;          /* run, render: fixed .out date (SOURCE_DATE_EPOCH 0 unless set) */
+  const char *checkpoint;     /* run: checkpoint file written at the end (and every checkpoint_every) */
+  double checkpoint_every;    /* run: s of simulated time between checkpoints (0: only at the end) */
+  double until;               /* run: stop at this time instead of the scene's duration (0: not set) */
+  const char *restart;        /* run: continue from this checkpoint */
+  int list_states;            /* channels: list the state vector instead */
+  int list_inputs;            /* channels: list the inputs instead */
 } app_args;
 
 /* Print "hydrode: SCENE: msg" on stderr, leaving out "SCENE: " when the
@@ -28,12 +35,21 @@ void app_report(const char *scene, const char *msg);
 
 /* app/parse.c. A whole-string finite number: 1, or 0 (v unspecified). */
 int app_parse_number(const char *s, double *v);
-/* "start:step:end" (end included to within step/1000, step > 0) or "a,b,c"
+/* A comma list of numbers and "start:step:end" ranges (end included to
+ * within step/1000, step > 0), e.g. "a,b,c" or "0.05:0.05:2,2.1:0.1:3",
  * into out[cap]: the count, or -1 on a malformed or too long list. Signs
- * are the caller's to check. */
+ * and order are the caller's to check. */
 int app_parse_list(const char *text, double *out, int cap);
 /* 1 when path names a mesh file (.gdf or .stl, any case) rather than a scene. */
 int app_is_mesh_file(const char *path);
+/* app/mesh_spec.c. A generated mesh: barge:PRESET or revolve:R,Z/R,Z/...
+ * (panel size in m; nsector 0 for the generator's default). Returns 1 with
+ * *hull and, when lid is not NULL, *lid (NULL when the hull has no
+ * waterplane) made; 0 when spec names no generator; -1 with a message (the
+ * caller frees what was made). */
+struct hd_mesh;
+int app_mesh_generate(const char *spec, double panel_size, int nsector, struct hd_mesh **hull,
+                      struct hd_mesh **lid, char *err, size_t errlen);
 
 /* app/sanity.c: print the model's load warnings and, unless the scene starts
  * at its static equilibrium, a warning for each floating body whose
@@ -51,6 +67,24 @@ const char *app_signal_name(int sig);
 
 /* `hydrode run`: returns an APP_EXIT_* code. */
 int app_run(const app_args *a);
+
+struct hd_sim;
+/* Something that watches a run (a sweep's statistics): step is called
+ * after the row of t = 0 and after every step's row; non-zero stops the
+ * run, with error(user) as its message. */
+typedef struct app_observer {
+  int (*step)(void *user, const struct hd_sim *sim);
+  const char *(*error)(void *user);
+  void *user;
+} app_observer;
+
+/* The body of `hydrode run` for a loaded model (output files in a->outdir,
+ * rendering when the scene asks, progress and real-time factor on stderr
+ * unless a->quiet): an APP_EXIT_* code, the failure's message in err ("" when
+ * it was reported already, as rendering does). */
+struct hd_model;
+int app_run_model(const app_args *a, const struct hd_model *m, const app_observer *obs, char *err,
+                  size_t errlen);
 
 /* `hydrode render` (app/cmd_render.c): returns an APP_EXIT_* code. */
 int app_render(const app_args *a);
@@ -76,5 +110,7 @@ int app_cmd_aero_table(int argc, char **argv); /* app/cmd_aero_table.c */
 int app_cmd_wind(int argc, char **argv);       /* app/cmd_wind.c */
 int app_cmd_mesh_info(int argc, char **argv);  /* app/cmd_mesh_info.c */
 int app_cmd_bem(int argc, char **argv);        /* app/cmd_bem.c */
+int app_cmd_sweep(int argc, char **argv);      /* app/cmd_sweep.c */
+int app_cmd_linearize(int argc, char **argv);  /* app/cmd_linearize.c */
 
 #endif

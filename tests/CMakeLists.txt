@@ -51,6 +51,8 @@ hd_add_test(test_waves hydro/test_waves.c verify)
 hd_add_test(test_decay_tool app/test_decay_tool.c verify ${CMAKE_SOURCE_DIR}/app/decay.c)
 add_dependencies(test_decay_tool hydrode_cli)
 hd_add_test(test_radiation hydro/test_radiation.c verify)
+hd_add_test(test_radiation_irf hydro/test_radiation_irf.c verify)
+add_dependencies(test_radiation_irf hydrode_cli)
 add_dependencies(test_wamit hydrode_cli)
 hd_add_test(test_excitation hydro/test_excitation.c verify)
 hd_add_test(test_wave_scene hydro/test_wave_scene.c verify)
@@ -112,10 +114,13 @@ add_dependencies(test_render_files hydrode_cli)
 hd_add_test(test_scene_render plugin/test_scene_render.c unit)
 hd_add_test(test_mesh hydro/test_mesh.c verify)
 hd_add_test(test_mesh_io hydro/test_mesh_io.c unit)
+hd_add_test(test_mesh_revolution hydro/test_mesh_revolution.c unit)
+hd_add_test(test_mesh_quality hydro/test_mesh_quality.c unit)
 hd_add_test(test_bem_green hydro/bem/test_green_deep.c verify)
 hd_add_test(test_bem_green_table hydro/bem/test_green_table.c verify)
 hd_add_test(test_bem_green_nan hydro/bem/test_green_nan.c unit)
 hd_add_test(test_bem_green_finite hydro/bem/test_green_finite.c verify)
+hd_add_test(test_bem_green_finite_table hydro/bem/test_green_finite_table.c verify)
 hd_add_test(test_bem_radiation hydro/bem/test_bem_radiation.c verify)
 hd_add_test(test_bem_wamit hydro/bem/test_bem_wamit.c unit)
 hd_add_test(test_bem_lid hydro/bem/test_bem_lid.c verify)
@@ -123,6 +128,8 @@ hd_add_test(test_bem_solver hydro/bem/test_bem_solver.c verify)
 hd_add_test(test_bem_depth hydro/bem/test_bem_depth.c verify)
 add_dependencies(test_bem_depth hydrode_cli)
 hd_add_test(test_bem_multibody hydro/bem/test_bem_multibody.c verify)
+hd_add_test(test_bem_taper hydro/bem/test_bem_taper.c verify)
+hd_add_test(test_bem_hulls hydro/bem/test_bem_hulls.c verify hydro/bem/cylinder_meem.c)
 add_dependencies(test_bem_multibody hydrode_cli)
 hd_add_test(test_nonlinear_fk hydro/test_nonlinear_fk.c verify ${CMAKE_SOURCE_DIR}/app/rao.c)
 add_test(NAME test_nonlinear_fk_large COMMAND test_nonlinear_fk large)
@@ -135,7 +142,47 @@ add_dependencies(test_bem_cli hydrode_cli)
 # from a copy with no ../shared (DW5), and the documented regeneration
 # reproducing them byte for byte (DW4; about 2 min on 2 cores).
 hd_add_test(test_bem_iti_wamit hydro/bem/test_bem_iti_wamit.c verify)
+add_dependencies(test_bem_iti_wamit hydrode_cli)
 hd_add_test(test_shipped_data app/test_shipped_data.c verify)
 add_dependencies(test_shipped_data hydrode_cli)
 add_test(NAME test_shipped_data_regenerate COMMAND test_shipped_data regenerate)
 set_tests_properties(test_shipped_data_regenerate PROPERTIES LABELS verify TIMEOUT 1800)
+
+# State as data: the state vector, copies, inputs, checkpoints, user modules.
+hd_add_test(test_sim_state plugin/test_sim_state.c verify)
+hd_add_test(test_inputs plugin/test_inputs.c verify)
+hd_add_test(test_checkpoint plugin/test_checkpoint.c verify)
+target_compile_definitions(test_checkpoint PRIVATE DISCON_SIMPLE="$<TARGET_FILE:discon_simple>")
+add_dependencies(test_checkpoint discon_simple)
+hd_add_test(test_restart app/test_restart.c verify)
+add_dependencies(test_restart hydrode_cli)
+
+# Linearisation (issue 14): modes against free decays, the frequency
+# response against the frequency-domain model, the .mat file through
+# libmatio; the closed-loop turbine against nonlinear step responses.
+hd_add_test(test_linearize plugin/test_linearize.c verify ${CMAKE_SOURCE_DIR}/app/decay.c)
+add_dependencies(test_linearize hydrode_cli)
+hd_add_test(test_linearize_turbine turbine/test_linearize_turbine.c verify)
+
+# Load-case sweeps (issue 19): the engine-free statistics, rainflow, DEL and
+# Weibull code of app/, and `hydrode sweep` end to end.
+hd_add_test(test_stats app/test_stats.c unit ${CMAKE_SOURCE_DIR}/app/stats.c)
+hd_add_test(test_rainflow app/test_rainflow.c verify ${CMAKE_SOURCE_DIR}/app/rainflow.c)
+hd_add_test(test_fatigue app/test_fatigue.c verify ${CMAKE_SOURCE_DIR}/app/fatigue.c
+  ${CMAKE_SOURCE_DIR}/app/rainflow.c)
+hd_add_test(test_weibull app/test_weibull.c verify ${CMAKE_SOURCE_DIR}/app/weibull.c)
+hd_add_test(test_sweep_file app/test_sweep_file.c unit ${CMAKE_SOURCE_DIR}/app/sweep_file.c
+  ${CMAKE_SOURCE_DIR}/app/sweep_override.c ${CMAKE_SOURCE_DIR}/app/sweep_prob.c ${CMAKE_SOURCE_DIR}/app/weibull.c
+  ${CMAKE_SOURCE_DIR}/app/fileio.c)
+hd_add_test(test_cmd_sweep app/test_cmd_sweep.c verify ${CMAKE_SOURCE_DIR}/app/progress.c)
+add_dependencies(test_cmd_sweep hydrode_cli)
+if(MPI_C_FOUND)
+  target_compile_definitions(test_cmd_sweep PRIVATE HD_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
+# The full 32-case sweep of 600 s (issue 19, "Done when" 2 and 5).
+add_test(NAME test_cmd_sweep_long COMMAND test_cmd_sweep long)
+set_tests_properties(test_cmd_sweep_long PROPERTIES LABELS long TIMEOUT 1800)
+hd_add_test(test_sweep_summary app/test_sweep_summary.c unit ${CMAKE_SOURCE_DIR}/app/sweep_summary.c
+  ${CMAKE_SOURCE_DIR}/app/sweep_record.c ${CMAKE_SOURCE_DIR}/app/sweep_file.c ${CMAKE_SOURCE_DIR}/app/sweep_override.c
+  ${CMAKE_SOURCE_DIR}/app/sweep_prob.c ${CMAKE_SOURCE_DIR}/app/weibull.c ${CMAKE_SOURCE_DIR}/app/fatigue.c
+  ${CMAKE_SOURCE_DIR}/app/rainflow.c ${CMAKE_SOURCE_DIR}/app/json.c ${CMAKE_SOURCE_DIR}/app/fileio.c)

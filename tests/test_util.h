@@ -40,6 +40,14 @@ static __attribute__((unused)) hd_sim *tu_sim(const hd_model *m) {
   return s;
 }
 
+/* The sim's state vector, malloc'd (hd_sim_state_size doubles); aborts on failure. */
+static __attribute__((unused)) double *tu_state_of(const hd_sim *s) {
+  int n = hd_sim_state_size(s);
+  double *x = malloc(sizeof(double) * (size_t)(n > 0 ? n : 1));
+  if (!x || hd_sim_get_state(s, x, n)) abort();
+  return x;
+}
+
 /* Times of upward zero crossings of y(t) (linear interpolation); returns count. */
 static __attribute__((unused)) int tu_upcrossings(const double *t, const double *y, int n, double *out, int cap) {
   int k = 0;
@@ -92,6 +100,26 @@ static __attribute__((unused)) long tu_whole_rows(const char *path, int header_l
   free(line);
   fclose(f);
   return bad ? -1 : rows;
+}
+
+/* The oscillatory mode of a linear model led by body DOF `dof` (a state
+ * name such as "barge.ry"), the one with the bodies' largest share when
+ * several are; aborts when there is none. */
+static __attribute__((unused)) hd_mode tu_mode_led_by(const hd_linear *l, const char *dof) {
+  int want = -1, n = 0, k = -1;
+  for (int i = 0; i < l->nx; i++)
+    if (strcmp(l->x_name[i], dof) == 0) want = i;
+  hd_mode *md = NULL;
+  if (want < 0 || hd_linear_modes(l, &md, &n)) abort();
+  for (int i = 0; i < n; i++)
+    if (md[i].im > 0 && md[i].dof[0] == want && (k < 0 || md[i].body_share > md[k].body_share)) k = i;
+  if (k < 0) {
+    fprintf(stderr, "no oscillatory mode led by %s\n", dof);
+    abort();
+  }
+  hd_mode r = md[k];
+  free(md);
+  return r;
 }
 
 /* Path of the ITI barge WAMIT root in the shared reference data, or NULL

@@ -15,6 +15,8 @@
 #ifndef HYDRODE_HD_MODEL_H
 #define HYDRODE_HD_MODEL_H
 
+#include "hd_export.h"
+
 #include <stddef.h>
 
 #include "hd_turbine.h"
@@ -43,7 +45,7 @@ typedef enum hd_radiation_mode {
 
 typedef enum hd_formulation {
   HD_MULTIBODY = 0,  /* every body is an ODE body; joints are ODE joints */
-  HD_SINGLE_BODY = 1 /* bodies rigidly joined are lumped into one 6-DOF body (CVODE) */
+  HD_SINGLE_BODY = 1 /* bodies rigidly joined are lumped into one 6-DOF body (SUNDIALS ARKODE) */
 } hd_formulation;
 
 typedef enum hd_fixed_joints {
@@ -87,6 +89,8 @@ typedef struct hd_linear_hydro {
   int db_body;                 /* which body of the database this is */
   hd_radiation_mode radiation;
   double radiation_tmax;       /* s, length of the impulse response used */
+  double radiation_fit_tol;    /* state space: target relative L2 error of each fitted K(t) */
+  int radiation_fit_order;     /* state space: largest order tried per DOF pair */
   struct hd_radiation *rad;    /* radiation model built at load (owned) */
   int excitation;              /* 1: wave excitation from the database */
   int mean_drift;              /* 1: mean drift force from the database (.9/.8) */
@@ -219,11 +223,11 @@ typedef struct hd_model {
  * strings applied on top of the file (as `--set`), may be NULL when noverride
  * is 0. On failure returns NULL and writes "file:line:column: key.path: what"
  * into err (errlen bytes). */
-hd_model *hd_model_load(const char *path, const char *const *overrides, int noverride,
+HD_API hd_model *hd_model_load(const char *path, const char *const *overrides, int noverride,
                         char *err, size_t errlen);
 
 /* Same, from scene text in memory; `name` stands in for the file name in messages. */
-hd_model *hd_model_parse(const char *text, size_t len, const char *name,
+HD_API hd_model *hd_model_parse(const char *text, size_t len, const char *name,
                          const char *const *overrides, int noverride, char *err, size_t errlen);
 
 /* Where the runs of this model write their files (the CLI's -o DIR): the
@@ -233,14 +237,14 @@ hd_model *hd_model_parse(const char *text, size_t len, const char *name,
  * directory. NULL or "" is the working directory (what the loader sets).
  * Call before the first hd_sim_create. 0, or HD_EINVAL (NULL model, path
  * too long). */
-int hd_model_set_output_dir(hd_model *m, const char *dir);
+HD_API int hd_model_set_output_dir(hd_model *m, const char *dir);
 
 /* Free a model and everything it owns. Accepts NULL. Every sim made from it
  * must be destroyed first. */
-void hd_model_free(hd_model *m);
+HD_API void hd_model_free(hd_model *m);
 
 /* Index of the body with this name (case-sensitive), or -1. */
-int hd_model_body_index(const hd_model *m, const char *name);
+HD_API int hd_model_body_index(const hd_model *m, const char *name);
 
 #ifdef __cplusplus
 }

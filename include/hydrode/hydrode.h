@@ -35,6 +35,7 @@
 #ifndef HYDRODE_HYDRODE_H
 #define HYDRODE_HYDRODE_H
 
+#include "hd_version.h"
 #include "hd_error.h"
 #include "hd_limits.h"
 #include "hd_model.h"
@@ -43,7 +44,6 @@
 #include "hd_output.h"
 #include "hd_wind.h"
 #include "hd_render.h"
-
-#define HD_VERSION_STRING "0.1.0"
+#include "hd_linear.h"
 
 #endif

@@ -40,10 +40,12 @@ static const char *const WORDS[] = {"Surge", "Sway", "Heave", "Roll", "Pitch", "
 #define NWORDS (sizeof WORDS / sizeof WORDS[0])
 #define MAX_VALUES 4096
 
-/* A file whose close fails (libnetcdf could not flush some odd NetCDF-4 variable) would
- * stay open inside the library, and the next input could not make its file: abort it. */
-static void close_file(int nc) {
-  if (nc_close(nc) != NC_NOERR) nc_abort(nc);
+/* A NetCDF-4 file whose close fails (libnetcdf could not flush some odd variable) would
+ * stay open inside the library, and the next input could not make its file: abort it.
+ * Not a classic one: its failed close has already released the file, and libnetcdf 4.9's
+ * NC3_abort then dereferences the freed state (SEGV, found by the long run). */
+static void close_file(int nc, int classic) {
+  if (nc_close(nc) != NC_NOERR && !classic) nc_abort(nc);
 }
 
 static void build(const char *file, fz_stream *s) {
@@ -81,7 +83,7 @@ static void build(const char *file, fz_stream *s) {
     nvar++;
   }
   if (nc_enddef(nc) != NC_NOERR) {
-    close_file(nc);
+    close_file(nc, classic);
     return;
   }
   /* The values, variable by variable. */
@@ -121,7 +123,7 @@ static void build(const char *file, fz_stream *s) {
   free(v);
   free(str);
   free(txt);
-  close_file(nc);
+  close_file(nc, classic);
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {

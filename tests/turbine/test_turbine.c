@@ -34,7 +34,7 @@ static int fx_compute(const void *self, const hd_aero_input *in, hd_aero_output 
   out->power = f->torque * in->rot_speed;
   return 0;
 }
-static const hd_aero_ops fixture_ops = {"fixture", fx_radius, fx_nblade, fx_compute, NULL};
+static const hd_aero_ops fixture_ops = {"fixture", fx_radius, fx_nblade, fx_compute, NULL, NULL};
 
 /* A nacelle welded to the world and a rotor on a 5-degree tilted shaft.
  * Rotor: axisymmetric inertia about the shaft (J axial, J/2 transverse). */
@@ -228,7 +228,7 @@ static void test_gyroscopic(void **state) {
     else assert_true(fabs(yaw_rate) < 1e-12);
     if (run == 1) yaw_mb = yaw_rate, pitch_mb = pitch;
     /* The two formulations integrate the same equations (ODE's hinge vs
-     * the spin as a DOF): second order vs CVODE at 1e-10. */
+     * the spin as a DOF): second order vs ARKODE at 1e-10. */
     if (single) {
       assert_true(fabs(yaw_rate - yaw_mb) < 1e-4 * fabs(yaw_mb));
       assert_true(fabs(pitch - pitch_mb) < 1e-4 * fabs(pitch_mb));
