@@ -392,6 +392,24 @@ static hd_hydro_db *read_copy(const rd *r) {
   return db;
 }
 
+/* The values of `kind` after redimensionalising are finite: a finite value
+ * times rho (w) or rho g can overflow (1e306 * 1025 * 9.81, found by
+ * tests/fuzz/fuzz_bemio_h5). */
+static int unpacked_finite(const rd *r, const char *name, const hd_hydro_db *db, bemio_kind kind) {
+  const size_t n = (size_t)db->ndof;
+  const double *v = kind == K_A ? db->A : kind == K_B ? db->B : kind == K_AINF ? db->Ainf
+                  : kind == K_XRE ? db->X_re : kind == K_XIM ? db->X_im : db->C;
+  size_t len = kind == K_A || kind == K_B ? (size_t)db->nw * n * n
+               : kind == K_XRE || kind == K_XIM ? (size_t)db->nwx * (size_t)db->nhead * n : n * n;
+  for (size_t i = 0; v && i < len; i++)
+    if (!isfinite(v[i])) {
+      hd_db_error(r->err, r->errlen, "%s: %s: a value overflows when redimensionalised by rho %g, g %g",
+                  r->path, name, db->rho, db->g);
+      return 0;
+    }
+  return 1;
+}
+
 /* Everything of the read once the file is open. */
 static hd_hydro_db *read_open(const rd *r) {
   hd_hydro_db *db = NULL, *copy = NULL;
@@ -542,6 +560,8 @@ static hd_hydro_db *read_open(const rd *r) {
       if (read_shaped(r, name, d, rank, &a) != 0)
         goto done;
       unpack_body(db, b, (bemio_kind)k, a.v, desc);
+      if (!unpacked_finite(r, name, db, (bemio_kind)k))
+        goto done;
       if (use_copy) {
         pack_body(copy, b, (bemio_kind)k, scratch);
         use_copy = memcmp(scratch, a.v, a.n * sizeof(double)) == 0;

@@ -458,6 +458,20 @@ static void test_errors(void **state) {
   double nine = 9;
   h5_replace(bad, "/body1/properties/dof", 2, one, &nine);
   expect_read_error(bad, "generalized modes");
+  /* a finite normalised value that overflows times rho g (found by tests/fuzz/fuzz_bemio_h5) */
+  assert_int_equal(hd_bemio_write(db, bad, err, sizeof err), 0);
+  hsize_t xd[4];
+  int xr;
+  double *xre = h5_read(bad, "/body1/hydro_coeffs/excitation/re", xd, &xr);
+  xre[2] = 1e306;
+  h5_replace(bad, "/body1/hydro_coeffs/excitation/re", xr, NULL, xre);
+  free(xre);
+  expect_read_error(bad, "/body1/hydro_coeffs/excitation/re: a value overflows when redimensionalised by rho 1025");
+  /* rho itself must be finite (read_scalar) */
+  assert_int_equal(hd_bemio_write(db, bad, err, sizeof err), 0);
+  double inf = INFINITY;
+  h5_replace(bad, "/simulation_parameters/rho", 0, NULL, &inf);
+  expect_read_error(bad, "/simulation_parameters/rho: non-finite value at element 0");
 
   /* writer */
   assert_int_equal(hd_bemio_write(NULL, bad, err, sizeof err), HD_EINVAL);
