@@ -83,7 +83,10 @@ static void build(const char *file, fz_stream *s) {
     nvar++;
   }
   if (nc_enddef(nc) != NC_NOERR) {
-    close_file(nc, classic);
+    /* Still in define mode (a classic file's variables too large for its
+     * format): abort is what releases it; a close would fail the same way
+     * and leave the file open inside libnetcdf. */
+    nc_abort(nc);
     return;
   }
   /* The values, variable by variable. */
