@@ -246,7 +246,8 @@ static void test_user_module(void **state) {
     assert_true(same_state(a, ref));
     assert_true(same_state(b, ref));
     assert_true(same_state(c, ref));
-    double upd = tu_state_of(ref)[hd_sim_state_index(ref, "Usr.updates")];
+    double *xr = tu_state_of(ref), upd = xr[hd_sim_state_index(ref, "Usr.updates")];
+    free(xr);
     printf("%s: user module (1 state, 2 history) restored and copied: bit-identical after %g updates\n", forms[f], upd);
     assert_true(upd == 1000);
     /* A sim without the module is another layout. */
