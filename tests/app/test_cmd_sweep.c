@@ -152,7 +152,12 @@ static void test_three_ways(void **state) {
   free(out);
 #ifdef HD_MPIEXEC
   char cmd[4096];
-  snprintf(cmd, sizeof cmd, "'%s' --oversubscribe -n 2 '%s' sweep '%s' -o '%s/mpi' -q %s > '%s/mpi.txt' 2>&1",
+  /* Under the sanitizers (.ci/sanitize): the slow unwinder, so that the
+   * leaks OpenMPI keeps reach .ci/lsan.supp with its libraries' names. */
+  const char *slow = getenv("ASAN_OPTIONS") ? "ASAN_OPTIONS=\"$ASAN_OPTIONS:fast_unwind_on_malloc=0\" "
+                                              "LSAN_OPTIONS=\"$LSAN_OPTIONS:fast_unwind_on_malloc=0\" "
+                                            : "";
+  snprintf(cmd, sizeof cmd, "%s'%s' --oversubscribe -n 2 '%s' sweep '%s' -o '%s/mpi' -q %s > '%s/mpi.txt' 2>&1", slow,
            HD_MPIEXEC, HD_CLI, g_sweep, g_root, g_set, g_root);
   double t0 = app_wall_now(), c0 = child_cpu();
   int st = system(cmd);

@@ -44,8 +44,10 @@ static const char *const WORDS[] = {"Surge", "Sway", "Heave", "Roll", "Pitch", "
  * stay open inside the library, and the next input could not make its file: abort it.
  * Not a classic one: its failed close has already released the file, and libnetcdf 4.9's
  * NC3_abort then dereferences the freed state (SEGV, found by the long run). */
+static int g_stuck; /* files libnetcdf could not let go of: the next input takes a new name */
+
 static void close_file(int nc, int classic) {
-  if (nc_close(nc) != NC_NOERR && !classic) nc_abort(nc);
+  if (nc_close(nc) != NC_NOERR && !classic && nc_abort(nc) != NC_NOERR) g_stuck++;
 }
 
 static void build(const char *file, fz_stream *s) {
@@ -85,8 +87,11 @@ static void build(const char *file, fz_stream *s) {
   if (nc_enddef(nc) != NC_NOERR) {
     /* Still in define mode (a classic file's variables too large for its
      * format): abort is what releases it; a close would fail the same way
-     * and leave the file open inside libnetcdf. */
-    nc_abort(nc);
+     * and leave the file open inside libnetcdf. A NetCDF-4 file whose
+     * HDF5 definitions failed may not even abort (about 1 input in 1000 of
+     * the long run's corpus): HDF5 then holds it open, and creating the same
+     * name again is refused, so the next input uses another name. */
+    if (nc_abort(nc) != NC_NOERR) g_stuck++;
     return;
   }
   /* The values, variable by variable. */
@@ -137,7 +142,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   }
   fz_stream s = {data, size, 0};
   char path[512], err[1024] = "";
-  snprintf(path, sizeof path, "%s/db.nc", fz_dir());
+  snprintf(path, sizeof path, "%s/db%d.nc", fz_dir(), g_stuck);
   build(path, &s);
   hd_hydro_db *db = hd_capytaine_read(path, 1025, 9.81, err, sizeof err);
   fz_check(!db, err);
