@@ -191,6 +191,8 @@ add_executable(hydrode_cli
   app/cmd_aero_table.c
   app/cmd_wind.c
   app/cmd_linearize.c
+  app/cmd_compare.c
+  app/compare.c
   app/cmd_render.c
   app/cmd_mesh_info.c
   app/cmd_bem.c

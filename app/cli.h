@@ -20,6 +20,7 @@ typedef struct app_args {
   const char *outdir;         /* run: output directory, "." by default */
   int csv;                    /* run: also write CSV */
   int quiet;                  /* run: no progress bar */
+  int no_render;              /* run: leave the scene's render: block out */
   int deterministic;          /* run, render: fixed .out date (SOURCE_DATE_EPOCH 0 unless set) */
   const char *checkpoint;     /* run: checkpoint file written at the end (and every checkpoint_every) */
   double checkpoint_every;    /* run: s of simulated time between checkpoints (0: only at the end) */
@@ -67,6 +68,8 @@ const char *app_signal_name(int sig);
 
 /* `hydrode run`: returns an APP_EXIT_* code. */
 int app_run(const app_args *a);
+/* Steps of dt to reach time T (T = n dt does not gain a step to rounding). */
+long app_steps_to(const struct hd_model *m, double T);
 
 struct hd_sim;
 /* Something that watches a run (a sweep's statistics): step is called
@@ -112,5 +115,6 @@ int app_cmd_mesh_info(int argc, char **argv);  /* app/cmd_mesh_info.c */
 int app_cmd_bem(int argc, char **argv);        /* app/cmd_bem.c */
 int app_cmd_sweep(int argc, char **argv);      /* app/cmd_sweep.c */
 int app_cmd_linearize(int argc, char **argv);  /* app/cmd_linearize.c */
+int app_cmd_compare(int argc, char **argv);    /* app/cmd_compare.c */
 
 #endif

@@ -28,7 +28,7 @@ static void keep_heap(void) {
 hd_renderer *app_render_open(const app_args *a, const hd_model *m, const hd_sim *sim, int *code) {
   char err[2048];
   *code = APP_EXIT_OK;
-  if (!m->render) return NULL;
+  if (!m->render || a->no_render) return NULL;
   /* x264 and libavformat report every stream at the info level; keep errors only. */
   av_log_set_level(AV_LOG_ERROR);
   keep_heap();

@@ -28,7 +28,7 @@ static const char **with_csv(const app_args *a, int *n) {
 
 /* Steps to reach time T; the small tolerance keeps T = n*dt from gaining an
  * extra step to floating-point noise in T/dt. */
-static long steps_to(const hd_model *m, double T) {
+long app_steps_to(const hd_model *m, double T) {
   if (!(m->dt > 0.0) || !(T > 0.0))
     return 0;
   double n = ceil(T / m->dt - 1e-9);
@@ -55,7 +55,7 @@ static int save_checkpoint(const app_args *a, hd_sim *sim, char *err, size_t err
  * themselves and leave err empty). */
 static int simulate(const app_args *a, const hd_model *m, hd_sim *sim, hd_writer *w, hd_renderer *r,
                     const app_observer *obs, char *err, size_t errlen) {
-  long nstep = steps_to(m, a->until > 0 ? a->until : m->duration) - hd_sim_step_count(sim);
+  long nstep = app_steps_to(m, a->until > 0 ? a->until : m->duration) - hd_sim_step_count(sim);
   long every = checkpoint_steps(a, m);
   if (every < 0) {
     snprintf(err, errlen, "--checkpoint-every %g s is not a whole number of steps of %g s", a->checkpoint_every,

@@ -37,6 +37,8 @@ static void usage(FILE *f) {
           "                  load-case sweep: statistics, DELs, lifetime loads (also under mpirun)\n"
           "  linearize SCENE [--at equilibrium|trim|T] [--closed-loop] -o ROOT\n"
           "                  linear model A, B, C, D (ROOT.mat, ROOT.json) and its modes\n"
+          "  compare SCENE [--until T] [--all] -o DIR\n"
+          "                  the scene in both formulations: per-channel RMS and largest differences\n"
           "\n"
           "options:\n"
           "  --set KEY=VALUE  override a scene value (repeatable), e.g. --set simulation.dt=0.01\n"
@@ -45,6 +47,7 @@ static void usage(FILE *f) {
           "  -q, --quiet      run, render: no progress bar\n"
           "  --deterministic  run, render: the .out header's date from SOURCE_DATE_EPOCH, or\n"
           "                   1970-01-01 00:00:00 UTC when unset, so reruns are byte-identical\n"
+          "  --no-render      run: no frames or video even when the scene has a render: block\n"
           "  --until T        run: stop at T s instead of the scene's duration\n"
           "  --checkpoint F   run: write a checkpoint to F at the end (docs/state.md)\n"
           "  --checkpoint-every T  run: ... and every T s of simulated time\n"
@@ -117,6 +120,8 @@ static int parse(int argc, char **argv, int is_run, int only_run, int is_channel
       a->csv = 1;
     } else if (is_run && (strcmp(arg, "--quiet") == 0 || strcmp(arg, "-q") == 0)) {
       a->quiet = 1;
+    } else if (only_run && strcmp(arg, "--no-render") == 0) {
+      a->no_render = 1;
     } else if (is_run && strcmp(arg, "--deterministic") == 0) {
       a->deterministic = 1;
     } else if (only_run && is_option(arg, "--checkpoint-every")) {
@@ -294,6 +299,7 @@ int main(int argc, char **argv) {
   if (strcmp(argv[1], "wind") == 0) return app_cmd_wind(argc - 1, argv + 1);
   if (strcmp(argv[1], "sweep") == 0) return app_cmd_sweep(argc - 1, argv + 1);
   if (strcmp(argv[1], "linearize") == 0) return app_cmd_linearize(argc - 1, argv + 1);
+  if (strcmp(argv[1], "compare") == 0) return app_cmd_compare(argc - 1, argv + 1);
   int is_render = strcmp(argv[1], "render") == 0;
   int only_run = strcmp(argv[1], "run") == 0;
   int is_run = only_run || is_render;

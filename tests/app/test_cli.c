@@ -175,6 +175,40 @@ static void test_deterministic(void **state) {
   rmtree(dir);
 }
 
+/* --no-render: a scene with a render: block runs without frames, and its
+ * .out is byte for byte the rendering run's (rendering only reads the sim). */
+static void test_no_render(void **state) {
+  (void)state;
+  char dir[2048], args[4096], a[4200], b[4200];
+  tmpdir(dir, sizeof dir);
+  const char *opt[2] = {"", "--no-render"};
+  for (int k = 0; k < 2; k++) {
+    snprintf(args, sizeof args, "run '%s/iti_barge_storm.yaml' -o '%s/run%d' --deterministic --until 0.5 %s",
+             HD_SHIPPED_SCENES, dir, k, opt[k]);
+    cli_result r = run_cli(dir, args);
+    if (r.code != 0) fail_msg("exit %d: %s", r.code, r.err);
+    assert_int_equal(strstr(r.err, "rendered ") != NULL, k == 0);
+    result_free(&r);
+  }
+  snprintf(a, sizeof a, "%s/run0/render/iti_barge_storm.mp4", dir);
+  snprintf(b, sizeof b, "%s/run1/render", dir);
+  assert_int_equal(access(a, F_OK), 0);
+  assert_int_equal(access(b, F_OK), -1);
+  snprintf(a, sizeof a, "%s/run0/iti_barge_storm.out", dir);
+  snprintf(b, sizeof b, "%s/run1/iti_barge_storm.out", dir);
+  char *x = slurp(a), *y = slurp(b);
+  assert_true(strlen(x) > 1000);
+  assert_string_equal(x, y);
+  free(x);
+  free(y);
+  /* it is an option of run alone */
+  snprintf(args, sizeof args, "render '%s/iti_barge_storm.yaml' -o '%s/r' --no-render", HD_SHIPPED_SCENES, dir);
+  cli_result r = run_cli(dir, args);
+  assert_int_equal(r.code, 1);
+  result_free(&r);
+  rmtree(dir);
+}
+
 /* ---- (c) a bad override names its key ------------------------------------ */
 
 static void test_bad_override(void **state) {
@@ -353,6 +387,7 @@ int main(void) {
       cmocka_unit_test(test_bad_scenes),
       cmocka_unit_test(test_run_box_heave),
       cmocka_unit_test(test_deterministic),
+      cmocka_unit_test(test_no_render),
       cmocka_unit_test(test_bad_override),
       cmocka_unit_test(test_equilibrium_warning),
       cmocka_unit_test(test_channels),
