@@ -102,6 +102,7 @@ typedef struct {
   const char *aero; /* seed_cp, table, bem */
   int waves;        /* 0: waves.type=none */
   int single;       /* single-body formulation */
+  const char *sb;   /* its simulation.single_body.method (NULL: the default, adaptive) */
 } variant;
 
 static char g_table[1024];
@@ -122,6 +123,7 @@ static hd_model *load(const variant *v) {
   }
   if (!v->waves) snprintf(sets[n++], sizeof sets[0], "waves.type=none");
   if (v->single) snprintf(sets[n++], sizeof sets[0], "simulation.formulation=single-body");
+  if (v->sb) snprintf(sets[n++], sizeof sets[0], "simulation.single_body.method=%s", v->sb);
   for (int i = 0; i < n; i++) argv[i] = sets[i];
   char err[1024] = "";
   hd_model *m = hd_model_load(path, argv, n, err, sizeof err);
@@ -247,9 +249,14 @@ int main(int argc, char **argv) {
   double seconds = argc > 1 ? atof(argv[1]) : 60;
   if (seconds <= 0) seconds = 60;
   static const variant all[] = {
-      {"bem", "bem", 1, 0},           {"bem-nowaves", "bem", 0, 0},     {"bem-single", "bem", 1, 1},
-      {"table", "table", 1, 0},       {"table-nowaves", "table", 0, 0}, {"table-single", "table", 1, 1},
-      {"seed", "seed_cp", 1, 0},      {"seed-nowaves", "seed_cp", 0, 0}, {"seed-single", "seed_cp", 1, 1},
+      {"bem", "bem", 1, 0, NULL},        {"bem-nowaves", "bem", 0, 0, NULL},
+      {"bem-single", "bem", 1, 1, NULL}, {"bem-single-rk2", "bem", 1, 1, "rk2"},
+      {"bem-single-rk3", "bem", 1, 1, "rk3"},
+      {"table", "table", 1, 0, NULL},    {"table-nowaves", "table", 0, 0, NULL},
+      {"table-single", "table", 1, 1, NULL}, {"table-single-rk2", "table", 1, 1, "rk2"},
+      {"table-single-rk3", "table", 1, 1, "rk3"},
+      {"seed", "seed_cp", 1, 0, NULL},   {"seed-nowaves", "seed_cp", 0, 0, NULL},
+      {"seed-single", "seed_cp", 1, 1, NULL},
   };
   int nall = (int)(sizeof all / sizeof all[0]);
   FILE *probe = fopen(REF "/aerodyn/NRELOffshrBsline5MW_ITIBarge4_AeroDyn.dat", "r");

@@ -43,6 +43,10 @@ typedef struct hd_integrator_layout {
 
 typedef struct hd_integrator_ops {
   const char *name;
+  /* 1: step uses W, the forces at the committed state after the sampled
+   * updates (the sim evaluates them); 0: its right-hand side evaluates the
+   * forces itself, so the sim does not (one module evaluation less a step). */
+  int uses_wrench;
   /* Build for the model and the modules (bodies placed at env->init). */
   int (*create)(const hd_integrator_env *env, void **self, hd_integrator_layout *out);
   void (*destroy)(void *self);

@@ -201,5 +201,11 @@ unsigned long long hd_model_hash(const hd_model *m) {
     num(&h, mb->subtract_linear_fk);
     hash_mesh(&h, mb->mesh);
   }
+  /* Only when it changes a run, so the hash of every model without it stays
+   * the one earlier checkpoints carry. */
+  if (m->formulation == HD_SINGLE_BODY && (m->sb_method != HD_SB_ADAPTIVE || m->sb_tolerance != 1e-10)) {
+    str(&h, "single_body");
+    num(&h, m->sb_method), dbl(&h, m->sb_tolerance);
+  }
   return h;
 }

@@ -141,7 +141,7 @@ static int mb_create(const hd_integrator_env *env, void **self, hd_integrator_la
   if (!rc && nam > 0 && !(q->am = hd_mb_added_mass_create(m, q->ode, has))) rc = HD_ENOMEM;
   free(has);
   if (!rc && env->forces->nx > 0 &&
-      !(q->erk = hd_erk_create(env->forces->nx, substates_rhs, q, 1e-12, 1e-14, env->err, env->errlen)))
+      !(q->erk = hd_erk_create(env->forces->nx, substates_rhs, q, 0, 1e-12, 1e-14, env->err, env->errlen)))
     rc = HD_ENUMERIC;
   if (rc) {
     if (rc == HD_ENOMEM) snprintf(env->err, env->errlen, "out of memory (multibody formulation)");
@@ -298,6 +298,7 @@ static int mb_step(void *self, const hd_integrator_env *env, const double *W_in)
 
 const hd_integrator_ops hd_multibody_ops = {
     .name = "multibody",
+    .uses_wrench = 1,
     .create = mb_create,
     .destroy = mb_destroy,
     .entry_info = mb_entry,

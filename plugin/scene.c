@@ -29,10 +29,32 @@ _Static_assert(HD_FORMAT_OUT == 1 << 0 && HD_FORMAT_CSV == 1 << 1, "format table
 
 /* ---- blocks -------------------------------------------------------------- */
 
+/* simulation.single_body: {method: adaptive|rk2|rk3|rk4, tolerance: T}. */
+static int compile_single_body(const sc *c, const hd_ynode *b, hd_model *m) {
+  static const char *const keys[] = {"method", "tolerance", NULL};
+  static const char *const methods[] = {"adaptive", "rk2", "rk3", "rk4", NULL}; /* hd_sb_method order */
+  const char *p = "simulation.single_body";
+  int rc, method = HD_SB_ADAPTIVE;
+  if (!b) return 0;
+  if ((rc = sc_check_map(c, b, p)) || (rc = sc_check_keys(c, b, p, keys)) ||
+      (rc = sc_get_choice(c, b, p, "method", methods, "adaptive, rk2, rk3 or rk4", &method)) ||
+      (rc = sc_get_number(c, b, p, "tolerance", 0.0, 1, &m->sb_tolerance)))
+    return rc;
+  m->sb_method = (hd_sb_method)method;
+  if (!(m->sb_tolerance >= 1e-14 && m->sb_tolerance <= 1e-2))
+    return sc_fail(c, hd_ynode_get(b, "tolerance"), "simulation.single_body.tolerance",
+                   "%g is outside 1e-14 .. 1e-2 (the adaptive integrator's relative and absolute tolerance)",
+                   m->sb_tolerance);
+  if (m->sb_method != HD_SB_ADAPTIVE && hd_ynode_get(b, "tolerance"))
+    return sc_fail(c, hd_ynode_get(b, "tolerance"), "simulation.single_body.tolerance",
+                   "applies to method adaptive only (%s takes one step of simulation.dt)", methods[method]);
+  return 0;
+}
+
 static int compile_simulation(const sc *c, const hd_ynode *root, hd_model *m) {
   static const char *const keys[] = {
       "dt",           "duration", "formulation", "platform", "added_mass_probe_angle",
-      "fixed_joints", "start",    NULL};
+      "fixed_joints", "start",    "single_body", NULL};
   const hd_ynode *s = hd_ynode_get(root, "simulation");
   const char *p = "simulation";
   double probe = 0.2;
@@ -60,7 +82,7 @@ static int compile_simulation(const sc *c, const hd_ynode *root, hd_model *m) {
   m->start_at_equilibrium = start;
   m->formulation = (hd_formulation)form;
   m->fixed_joints = (hd_fixed_joints)fmode;
-  return 0;
+  return compile_single_body(c, hd_ynode_get(s, "single_body"), m);
 }
 
 static int compile_environment(const sc *c, const hd_ynode *root, hd_model *m) {
@@ -386,6 +408,8 @@ static int compile_header(const sc *c, const hd_ynode *root, const char *default
 
 static void set_defaults(hd_model *m) {
   m->formulation = HD_MULTIBODY;
+  m->sb_method = HD_SB_ADAPTIVE;
+  m->sb_tolerance = 1e-10;
   m->platform = -1;
   m->probe_angle = 0.2 * SC_DEG;
   m->rho = 1025.0;

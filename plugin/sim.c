@@ -344,10 +344,12 @@ int hd_sim_step(hd_sim *s) {
   rc = hd_forces_discrete(&s->forces, t, s->bs, &changed);
   s->in_callback--;
   if (rc) return step_failed(s, hd_sim_fail(s, rc, "%s", s->forces.err));
-  if (!changed) memcpy(s->W, s->wrench_sum, n6 * sizeof(double));
-  else if (hd_forces_eval(&s->forces, t, s->bs, NULL, s->W, 0, 0))
-    return step_failed(s, hd_sim_fail(s, HD_ENUMERIC, "%s", s->forces.err));
-  if ((rc = hd_sim_check_finite(s, t, s->bs, s->W))) return step_failed(s, rc);
+  if (s->iops->uses_wrench) {
+    if (!changed) memcpy(s->W, s->wrench_sum, n6 * sizeof(double));
+    else if (hd_forces_eval(&s->forces, t, s->bs, NULL, s->W, 0, 0))
+      return step_failed(s, hd_sim_fail(s, HD_ENUMERIC, "%s", s->forces.err));
+  }
+  if ((rc = hd_sim_check_finite(s, t, s->bs, s->iops->uses_wrench ? s->W : NULL))) return step_failed(s, rc);
   if (hd_forces_advance(&s->forces, t, s->bs)) return step_failed(s, hd_sim_fail(s, HD_ENUMERIC, "%s", s->forces.err));
   s->recorded = 0;
   char msg[512] = "";

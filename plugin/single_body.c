@@ -337,7 +337,10 @@ static int sb_create(const hd_integrator_env *env, void **self, hd_integrator_la
   q->points = calloc(nb * 3, sizeof(double));
   q->bodies = calloc(nb, sizeof(hd_body_state));
   if (!q->ydot || !q->W || !q->acc || !q->A || !q->bias || !q->points || !q->bodies) goto nomem;
-  if (q->ny > 0 && !(q->erk = hd_erk_create(q->ny, rhs, q, 1e-10, 1e-10, env->err, env->errlen))) {
+  /* hd_sb_method: adaptive, rk2, rk3, rk4 -> order 0, 2, 3, 4 */
+  int order = m->sb_method == HD_SB_ADAPTIVE ? 0 : (int)m->sb_method + 1;
+  if (q->ny > 0 &&
+      !(q->erk = hd_erk_create(q->ny, rhs, q, order, m->sb_tolerance, m->sb_tolerance, env->err, env->errlen))) {
     rc = HD_ENUMERIC;
     goto fail;
   }

@@ -48,6 +48,14 @@ typedef enum hd_formulation {
   HD_SINGLE_BODY = 1 /* bodies rigidly joined are lumped into one 6-DOF body (SUNDIALS ARKODE) */
 } hd_formulation;
 
+/* How the single-body formulation advances one step (simulation.single_body). */
+typedef enum hd_sb_method {
+  HD_SB_ADAPTIVE = 0, /* Dormand-Prince 5(4), error-controlled at sb_tolerance (the reference) */
+  HD_SB_RK2 = 1,      /* Heun's second-order method, one step of dt (2 evaluations) */
+  HD_SB_RK3 = 2,      /* Kutta's third-order method, one step of dt (3 evaluations) */
+  HD_SB_RK4 = 3       /* the classical fourth-order method, one step of dt (4 evaluations) */
+} hd_sb_method;
+
 typedef enum hd_fixed_joints {
   HD_FIXED_WELD = 0,      /* bodies welded by fixed joints become one ODE body (exact, ODE's advice) */
   HD_FIXED_CONSTRAINT = 1 /* each fixed joint is an ODE fixed-joint constraint (first-order drift) */
@@ -217,6 +225,11 @@ typedef struct hd_model {
    * what" with numbers; the CLI prints them. Owned. */
   int nwarning;
   char **warning;
+
+  /* simulation.single_body: the single-body formulation's integrator (the
+   * multibody one ignores it). Defaults: adaptive, 1e-10. */
+  hd_sb_method sb_method;
+  double sb_tolerance; /* adaptive: relative and absolute tolerance */
 } hd_model;
 
 /* Load and validate a scene file. `overrides` is an array of "key.path=value"

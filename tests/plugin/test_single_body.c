@@ -93,6 +93,74 @@ static void barge_tower(const char *fixed) {
   assert_true(rs2 < rs && rp2 < rp);
 }
 
+/* simulation.single_body: a damped heave oscillator (mass 1e6 kg, added
+ * mass 5e5 kg, T0 = 8 s, zeta = 0.05) released from 1 m against its exact
+ * solution. The fixed-step methods converge at their order (the error ratio
+ * of dt and dt/2 is 2^p), the adaptive one at its tolerance. */
+#define OSC_M 1.0e6
+#define OSC_A 5.0e5
+#define OSC_C (1.5e6 * (2 * M_PI / 8) * (2 * M_PI / 8))
+#define OSC_ZETA 0.05
+
+static double osc_exact(double t) {
+  double w = sqrt(OSC_C / (OSC_M + OSC_A)), wd = w * sqrt(1 - OSC_ZETA * OSC_ZETA);
+  return exp(-OSC_ZETA * w * t) * (cos(wd * t) + OSC_ZETA * w / wd * sin(wd * t));
+}
+
+/* Largest |z - exact| over 40 s. */
+static double osc_error(const char *method, double dt) {
+  double B = 2 * OSC_ZETA * sqrt(OSC_C * (OSC_M + OSC_A));
+  hd_model *m = tu_model(
+      "simulation: {dt: %.17g, duration: 40, formulation: single-body, single_body: {%s}}\n"
+      "environment: {rho: 1025, g: 9.80665}\n"
+      "bodies:\n"
+      "  - name: b\n"
+      "    mass: %.17g\n"
+      "    inertia: [1e8, 1e8, 1e8]\n"
+      "    initial_displacement: [0, 0, 1, 0, 0, 0]\n"
+      "    hydro:\n"
+      "      reference_point: [0, 0, 0]\n"
+      "      stiffness: [[1e5,0,0,0,0,0],[0,1e5,0,0,0,0],[0,0,%.17g,0,0,0],[0,0,0,1e8,0,0],[0,0,0,0,1e8,0],"
+      "[0,0,0,0,0,1e8]]\n"
+      "      added_mass: [[1e5,0,0,0,0,0],[0,1e5,0,0,0,0],[0,0,%.17g,0,0,0],[0,0,0,1e7,0,0],[0,0,0,0,1e7,0],"
+      "[0,0,0,0,0,1e7]]\n"
+      "      linear_damping: [1e4, 1e4, %.17g, 1e6, 1e6, 1e6]\n"
+      "      constant_force: [0, 0, %.17g, 0, 0, 0]\n",
+      dt, method, OSC_M, OSC_C, OSC_A, B, OSC_M * 9.80665);
+  hd_sim *s = tu_sim(m);
+  long steps = lround(m->duration / m->dt);
+  double worst = 0;
+  for (long k = 1; k <= steps; k++) {
+    assert_int_equal(hd_sim_step(s), 0);
+    double q[6];
+    hd_sim_body_displacement(s, 0, q);
+    double e = fabs(q[2] - osc_exact(hd_sim_time(s)));
+    if (e > worst) worst = e;
+  }
+  hd_sim_destroy(s);
+  hd_model_free(m);
+  return worst;
+}
+
+static void test_integrators(void **state) {
+  (void)state;
+  const char *fixed[3] = {"method: rk2", "method: rk3", "method: rk4"};
+  for (int p = 2; p <= 4; p++) {
+    double e1 = osc_error(fixed[p - 2], 0.1), e2 = osc_error(fixed[p - 2], 0.05);
+    double order = log2(e1 / e2);
+    printf("%s: max error %.3e m at dt 0.1 s, %.3e m at 0.05 s: observed order %.2f\n", fixed[p - 2], e1, e2, order);
+    assert_true(fabs(order - p) < 0.3);
+  }
+  const double tol[2] = {1e-6, 1e-10};
+  for (int k = 0; k < 2; k++) {
+    char method[64];
+    snprintf(method, sizeof method, "method: adaptive, tolerance: %g", tol[k]);
+    double e = osc_error(method, 0.1);
+    printf("%s: max error %.3e m\n", method, e);
+    assert_true(e < 100 * tol[k]);
+  }
+}
+
 /* The tower welded into the barge's ODE body, and held by an ODE fixed joint. */
 static void test_barge_tower_welded(void **state) { barge_tower("weld"); }
 static void test_barge_tower_joint(void **state) { barge_tower("constraint"); }
@@ -101,6 +169,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_barge_tower_welded),
       cmocka_unit_test(test_barge_tower_joint),
+      cmocka_unit_test(test_integrators),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
