@@ -70,9 +70,17 @@ static void build(const char *file, fz_stream *s) {
     const char *name = VARS[fz_pick(s, NVARS)];
     unsigned ty = fz_pick(s, 7);
     int rank = (int)fz_pick(s, 5), dd[4];
+    double total = 1;
     for (int i = 0; i < rank; i++) {
-      dd[i] = dim[fz_pick(s, NDIMS)];
-      if (dd[i] < 0) rank = i;
+      int k = (int)fz_pick(s, NDIMS);
+      dd[i] = dim[k];
+      total *= len[k] ? (double)len[k] : 1;
+      /* Declared sizes far beyond anything real (2^24 per axis, rank 4)
+       * make HDF5 fail the NetCDF-4 definitions so that the file can be
+       * neither closed nor aborted (libnetcdf then keeps it, and its memory):
+       * a variable stops growing at 2^32 values, which still exercises the
+       * reader's declared-size checks (HD_MAX_ALLOC_BYTES is 2^28 bytes). */
+      if (dd[i] < 0 || total > 4294967296.0) rank = i;
     }
     nc_type t = ty < 4 ? NC_DOUBLE : ty == 4 ? NC_INT : ty == 5 ? NC_CHAR : NC_STRING;
     if (t == NC_STRING && classic) t = NC_CHAR;
