@@ -151,9 +151,11 @@ static int compile_bodies(const sc *c, const hd_ynode *root, hd_model *m) {
   if (bs->kind != HD_YNODE_SEQ)
     return sc_fail(c, bs, "bodies", "expected a list of bodies, got %s",
                    sc_describe(bs, d, sizeof d));
-  if (bs->n < 1) return sc_fail(c, bs, "bodies", "a scene needs at least one body");
-  if ((rc = sc_check_count(c, bs, "bodies", "bodies", HD_MAX_BODIES))) return rc;
+  /* read once: GCC cannot tell that the calls below leave bs->n alone, and
+   * warned (-Walloc-size-larger-than, sanitizer builds) of a negative count */
   const int n = bs->n;
+  if (n < 1) return sc_fail(c, bs, "bodies", "a scene needs at least one body");
+  if ((rc = sc_check_count(c, bs, "bodies", "bodies", HD_MAX_BODIES))) return rc;
   for (int i = 0; i < n; i++) nh += hd_ynode_get(bs->item[i], "hydro") != NULL;
   m->body = calloc((size_t)n, sizeof *m->body);
   m->hydro = calloc((size_t)(nh ? nh : 1), sizeof *m->hydro);
