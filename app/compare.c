@@ -10,7 +10,7 @@ int app_compare_init(app_compare *c, int nch) {
   c->nch = nch, c->rows = 0;
   c->ch = calloc((size_t)(nch > 0 ? nch : 1), sizeof *c->ch);
   if (!c->ch) return -1;
-  for (int i = 0; i < nch; i++) c->ch[i].min_a = INFINITY, c->ch[i].max_a = -INFINITY, c->ch[i].max_d = -1;
+  for (int i = 0; i < nch; i++) app_stats_init(&c->ch[i].ref), c->ch[i].max_d = -1;
   return 0;
 }
 
@@ -26,9 +26,7 @@ void app_compare_add(app_compare *c, double t, const double *a, const double *b)
     s->sum_d2 += d * d;
     /* a NaN difference is the largest one: it must not hide */
     if (ad > s->max_d || (isnan(d) && !isnan(s->max_d))) s->max_d = isnan(d) ? NAN : ad, s->t_max = t;
-    s->sum_a += a[i], s->sum_a2 += a[i] * a[i];
-    if (a[i] < s->min_a) s->min_a = a[i];
-    if (a[i] > s->max_a) s->max_a = a[i];
+    app_stats_push(&s->ref, t, a[i]);
   }
   c->rows++;
 }
@@ -41,8 +39,9 @@ app_diff_summary app_compare_summary(const app_compare *c, int i) {
   r.rms_d = sqrt(s->sum_d2 / n);
   r.max_d = s->max_d;
   r.t_max = s->t_max;
-  r.rms_a = sqrt(s->sum_a2 / n);
-  r.range_a = s->max_a - s->min_a;
+  /* RMS^2 = mean^2 + the population variance (m2 / n) */
+  r.rms_a = sqrt(s->ref.mean * s->ref.mean + s->ref.m2 / n);
+  r.range_a = s->ref.max - s->ref.min;
   /* The range is the scale a reader compares against (a mean offset would
    * make an RMS look small); a constant channel falls back to its level. */
   double scale = r.range_a > 0 ? r.range_a : r.rms_a > 0 ? r.rms_a : 1;

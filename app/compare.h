@@ -6,13 +6,15 @@
 
 #include <stdio.h>
 
+#include "app/stats.h"
+
 /* One channel's running figures; `a` is the reference run (multibody), `b`
  * the other, d = b - a. */
 typedef struct app_diff {
   double sum_d2;   /* sum of d^2 */
   double max_d;    /* largest |d| */
   double t_max;    /* s, time of max_d (first) */
-  double sum_a, sum_a2, min_a, max_a; /* the reference: mean, RMS, range */
+  app_stats ref;   /* the reference's running mean, spread and extremes */
 } app_diff;
 
 typedef struct app_compare {
